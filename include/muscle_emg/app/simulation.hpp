@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// The simulation: reads and validates the scenario, builds the mesh and the solvers, and
+/// runs the time loop, whose phases are named after what they do.
+
+#include <mpi.h>
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "muscle_emg/app/command_line.hpp"
+#include "muscle_emg/mesh/muscle_mesh.hpp"
+#include "muscle_emg/scenario/scenario.hpp"
+
+namespace muscle_emg {
+
+/// Run control: how long, how often to write, and where.
+struct RunParameters {
+  double end_time = 1.0;         ///< [ms]
+  double output_interval = 0.1;  ///< [ms]
+  std::string directory = "output";
+  bool write_fibers = true;
+  bool write_volume = true;
+
+  static void declare(ParameterRegistry& registry);
+  static RunParameters from(const ScenarioView& scenario);
+};
+
+class Simulation {
+ public:
+  /// Collective. Loads and validates the scenario (throws InputError), plans the decomposition.
+  /// Creates nothing on disk.
+  Simulation(const CommandLine& command_line, MPI_Comm comm);
+  ~Simulation();
+
+  /// Rank 0 prints the decomposition, DOF counts and a memory estimate per rank.
+  void report_dry_run(std::ostream& out) const;
+  /// Collective. Builds the solvers, runs the time loop, writes the output directory.
+  void run();
+
+ private:
+  MPI_Comm comm_;
+  CommandLine command_line_;
+  Scenario scenario_;
+  MeshParameters mesh_parameters_;
+  RunParameters run_parameters_;
+  int ranks_ = 1;
+  Decomposition decomposition_;
+};
+
+}  // namespace muscle_emg

@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// A parallel HDF5 file (MPI-IO, collective transfers) and collective writes of the owned box
+/// of a structured grid into a dataset in natural ordering (node (i, j, k) at i + Nx (j + Ny k)),
+/// so that files do not depend on the number of ranks. Every rank writes its own hyperslab;
+/// nothing is gathered.
+
+#include <hdf5.h>
+#include <mpi.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace muscle_emg {
+
+struct GridBox;
+
+class Hdf5File {
+ public:
+  enum class Mode { create, read };
+  /// Collective on `comm`. `create` truncates an existing file.
+  Hdf5File(const std::string& path, Mode mode, MPI_Comm comm);
+  ~Hdf5File();
+  Hdf5File(const Hdf5File&) = delete;
+  Hdf5File& operator=(const Hdf5File&) = delete;
+
+  hid_t id() const { return file_; }
+
+  /// Collective. Writes `data` (the box's nodes in local order i, j, k fastest to slowest,
+  /// `components` values each) into dataset `path` of shape [Nx Ny Nz, components]
+  /// (components == 1: shape [Nx Ny Nz]). Missing groups on the path are created.
+  void write_box(const std::string& path, const std::array<std::int64_t, 3>& global, const GridBox& box,
+                 int components, const double* data);
+  void write_box(const std::string& path, const std::array<std::int64_t, 3>& global, const GridBox& box,
+                 int components, const std::int64_t* data);
+
+  /// Collective. Writes a small array that every rank holds identically (rank 0 writes it).
+  void write_replicated(const std::string& path, const std::vector<double>& data,
+                        const std::vector<std::int64_t>& shape);
+  void write_replicated(const std::string& path, const std::vector<std::int64_t>& data,
+                        const std::vector<std::int64_t>& shape);
+
+  /// Collective. Writes a 1D dataset of `global_size` values from contiguous per-rank pieces
+  /// that start at `offset` (ranks' pieces in any order, not overlapping).
+  void write_pieces(const std::string& path, std::int64_t global_size, std::int64_t offset,
+                    const std::vector<double>& piece);
+
+  /// Collective. A string attribute on the file's root group.
+  void write_attribute(const std::string& name, const std::string& value);
+  /// Flushes to disk (so a crashed run leaves readable steps).
+  void flush();
+
+ private:
+  hid_t create_dataset(const std::string& path, hid_t type, const std::vector<hsize_t>& dims);
+  void write_box_typed(const std::string& path, const std::array<std::int64_t, 3>& global, const GridBox& box,
+                       int components, hid_t type, const void* data);
+  void write_replicated_typed(const std::string& path, hid_t type, const void* data,
+                              const std::vector<std::int64_t>& shape);
+  hid_t file_ = -1;
+  hid_t transfer_ = -1;
+  MPI_Comm comm_;
+};
+
+}  // namespace muscle_emg

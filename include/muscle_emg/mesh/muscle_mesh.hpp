@@ -1,0 +1,121 @@
+#pragma once
+/// @file
+/// The two structured grids of a muscle and their aligned distribution over the ranks.
+///
+/// - The fiber grid: Fx x Fy fibers of Nz nodes each; fiber (i, j) is the line of nodes
+///   (i, j, 0..Nz-1). One PETSc DMDA (dof 1: every fiber state is a Vec of its own, struct of
+///   arrays). Local storage order is i fastest, then j, then k: a z-slice of all local fibers
+///   is contiguous.
+/// - The 3D mesh: the fiber grid sampled with stride s across and s_z along
+///   (Fx = s Ex + 1, Nz = s_z Ez + 1), plus passive tissue layers (fat, skin) outside the
+///   muscle in x and y: Vx = Ex + 1 + 2 L nodes, L = the layers' element count. A DMDA with a
+///   box stencil (hexahedra need the corner ghosts).
+///
+/// Ownership is aligned: the rank that owns 3D muscle node a owns the fibers s a .. s a + s-1,
+/// so every fiber node's 3D element has its nodes among the rank's owned or ghost 3D nodes.
+/// Layer nodes go to the first and last ranks of each direction. No rank holds a global array.
+
+#include <petscdmda.h>
+
+#include <string>
+#include <vector>
+
+#include "muscle_emg/mesh/decomposition.hpp"
+#include "muscle_emg/mesh/geometry.hpp"
+#include "muscle_emg/util/petsc.hpp"
+
+namespace muscle_emg {
+
+class ParameterRegistry;
+class ScenarioView;
+
+/// A passive tissue layer around the muscle (sigma_i = 0 there).
+struct TissueLayer {
+  std::string name;
+  double thickness = 0.1;     ///< [cm]
+  int elements = 1;           ///< 3D element layers across the thickness
+  double conductivity = 0.4;  ///< isotropic [mS/cm]
+};
+
+struct MeshParameters {
+  GeometryParameters geometry;
+  int fibers_x = 7, fibers_y = 7;  ///< fibers across the muscle
+  int fiber_elements = 48;         ///< 1D elements per fiber (Nz - 1)
+  int stride_across = 3;           ///< fibers per 3D element edge across (s)
+  int stride_along = 3;            ///< fiber elements per 3D element along (s_z)
+  std::vector<TissueLayer> layers;  ///< inside out
+  Decomposition requested{0, 0, 0};  ///< 0 = choose automatically
+  int ranks_per_node = 0;            ///< 0 = detect from the MPI shared-memory split
+
+  static void declare(ParameterRegistry& registry);
+  static MeshParameters from(const ScenarioView& scenario);
+};
+
+/// Owned node range of a rank in a structured grid (global indices).
+struct GridBox {
+  PetscInt xs = 0, ys = 0, zs = 0;
+  PetscInt nx = 0, ny = 0, nz = 0;
+  PetscInt count() const { return nx * ny * nz; }
+};
+
+/// Global sizes, computable without creating any PETSc object (for --dry-run --ranks N).
+struct MeshSizes {
+  PetscInt fibers_x, fibers_y, fiber_nodes;       ///< fiber grid: Fx, Fy, Nz
+  PetscInt elements_x, elements_y, elements_z;    ///< 3D muscle elements Ex, Ey, Ez
+  PetscInt layer_elements;                        ///< L, on each side in x and y
+  PetscInt volume_x, volume_y, volume_z;          ///< 3D nodes Vx, Vy, Vz
+  PetscInt fiber_grid_nodes() const { return fibers_x * fibers_y * fiber_nodes; }
+  PetscInt volume_nodes() const { return volume_x * volume_y * volume_z; }
+  static MeshSizes of(const MeshParameters& p);
+};
+
+class MuscleMesh {
+ public:
+  /// Collective on `comm`. Builds both DMDAs with their coordinates.
+  MuscleMesh(const MeshParameters& parameters, MPI_Comm comm);
+
+  /// The decomposition `p` would get on `ranks` ranks (no PETSc objects; for --dry-run).
+  static Decomposition plan(const MeshParameters& p, int ranks, int ranks_per_node);
+  /// Owned boxes of rank (ix, iy, iz) of decomposition `d`: {fiber box, 3D box}.
+  static std::array<GridBox, 2> boxes(const MeshParameters& p, const Decomposition& d, int ix, int iy,
+                                      int iz);
+
+  MPI_Comm comm() const { return comm_; }
+  const MeshSizes& sizes() const { return sizes_; }
+  const Decomposition& decomposition() const { return decomposition_; }
+  const Geometry& geometry() const { return geometry_; }
+  const MeshParameters& parameters() const { return parameters_; }
+
+  DM fiber_dm() const { return fiber_dm_; }
+  DM volume_dm() const { return volume_dm_; }
+  const GridBox& fiber_box() const { return fiber_box_; }
+  const GridBox& volume_box() const { return volume_box_; }
+
+  /// Tissue of 3D element (ex, ey) (x/y element indices; all z alike): 0 muscle, k >= 1 the
+  /// k-th passive layer of `parameters().layers`.
+  int element_tissue(PetscInt ex, PetscInt ey) const;
+
+  /// The 3D element that holds fiber node (i, j, k) and the node's reference coordinates
+  /// in it (each in [0, 1]): fiber nodes sit on or between 3D mesh lines by construction.
+  void locate_fiber_node(PetscInt i, PetscInt j, PetscInt k, PetscInt element[3], double ref[3]) const;
+
+  /// Logical coordinates and layer depth of 3D node index `a` along x (or y, with Ey):
+  /// {X clamped to [-1,1], overshoot, depth [cm]}.
+  std::array<double, 3> volume_axis(PetscInt a, PetscInt muscle_elements) const;
+
+ private:
+  void set_fiber_coordinates();
+  void set_volume_coordinates();
+
+  MPI_Comm comm_;
+  MeshParameters parameters_;
+  MeshSizes sizes_;
+  Geometry geometry_;
+  Decomposition decomposition_;
+  PetscDm fiber_dm_;
+  PetscDm volume_dm_;
+  GridBox fiber_box_;
+  GridBox volume_box_;
+};
+
+}  // namespace muscle_emg

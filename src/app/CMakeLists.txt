@@ -1,0 +1,5 @@
+# Sources of the app layer: command line, scenario key collection, the time loop.
+target_sources(muscle_emg_core PRIVATE
+  command_line.cpp
+  scenario_keys.cpp
+  simulation.cpp)

@@ -1,0 +1,18 @@
+#include "muscle_emg/app/scenario_keys.hpp"
+
+#include "muscle_emg/app/simulation.hpp"
+#include "muscle_emg/mesh/muscle_mesh.hpp"
+
+namespace muscle_emg {
+
+const ParameterRegistry& scenario_registry() {
+  static const ParameterRegistry registry = [] {
+    ParameterRegistry r;
+    RunParameters::declare(r);
+    MeshParameters::declare(r);
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace muscle_emg

@@ -1,0 +1,5 @@
+# Sources of the io layer: parallel HDF5, XDMF time series, the run log and summary.
+target_sources(muscle_emg_core PRIVATE
+  grid_series.cpp
+  hdf5_file.cpp
+  run_report.cpp)

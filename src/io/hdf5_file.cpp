@@ -1,0 +1,151 @@
+#include "muscle_emg/io/hdf5_file.hpp"
+
+#include "muscle_emg/mesh/muscle_mesh.hpp"
+#include "muscle_emg/util/error.hpp"
+
+namespace muscle_emg {
+
+namespace {
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw RuntimeError("HDF5: " + what + " failed");
+}
+
+hid_t checked(hid_t id, const std::string& what) {
+  if (id < 0) throw RuntimeError("HDF5: " + what + " failed");
+  return id;
+}
+
+}  // namespace
+
+Hdf5File::Hdf5File(const std::string& path, Mode mode, MPI_Comm comm) : comm_(comm) {
+  const hid_t access = checked(H5Pcreate(H5P_FILE_ACCESS), "file access list");
+  check(H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL), "MPI-IO driver");
+  if (mode == Mode::create) {
+    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+  } else {
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
+  }
+  H5Pclose(access);
+  if (file_ < 0) throw RuntimeError("HDF5: cannot " + std::string(mode == Mode::create ? "create " : "open ") + path);
+  transfer_ = checked(H5Pcreate(H5P_DATASET_XFER), "transfer list");
+  check(H5Pset_dxpl_mpio(transfer_, H5FD_MPIO_COLLECTIVE), "collective transfer");
+}
+
+Hdf5File::~Hdf5File() {
+  if (transfer_ >= 0) H5Pclose(transfer_);
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void Hdf5File::flush() { check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush"); }
+
+hid_t Hdf5File::create_dataset(const std::string& path, hid_t type, const std::vector<hsize_t>& dims) {
+  const hid_t links = checked(H5Pcreate(H5P_LINK_CREATE), "link list");
+  H5Pset_create_intermediate_group(links, 1);
+  const hid_t space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace");
+  const hid_t set = H5Dcreate2(file_, path.c_str(), type, space, links, H5P_DEFAULT, H5P_DEFAULT);
+  H5Sclose(space);
+  H5Pclose(links);
+  return checked(set, "create dataset " + path);
+}
+
+void Hdf5File::write_box_typed(const std::string& path, const std::array<std::int64_t, 3>& global,
+                               const GridBox& box, int components, hid_t type, const void* data) {
+  const hsize_t n = static_cast<hsize_t>(global[0] * global[1] * global[2]);
+  std::vector<hsize_t> dims{n};
+  if (components > 1) dims.push_back(static_cast<hsize_t>(components));
+  const hid_t set = create_dataset(path, type, dims);
+  const hid_t file_space = H5Dget_space(set);
+  const hsize_t local = static_cast<hsize_t>(box.count());
+  if (local == 0) {
+    H5Sselect_none(file_space);
+  } else {
+    // The box is nz planes, each ny runs of nx nodes at stride Nx: one regular hyperslab per plane.
+    H5Sselect_none(file_space);
+    const hsize_t c = static_cast<hsize_t>(components);
+    for (PetscInt k = box.zs; k < box.zs + box.nz; ++k) {
+      const hsize_t first = static_cast<hsize_t>(box.xs + global[0] * (box.ys + global[1] * k));
+      hsize_t start[2] = {first, 0};
+      hsize_t stride[2] = {static_cast<hsize_t>(global[0]), 1};
+      hsize_t count[2] = {static_cast<hsize_t>(box.ny), 1};
+      hsize_t block[2] = {static_cast<hsize_t>(box.nx), c};
+      check(H5Sselect_hyperslab(file_space, H5S_SELECT_OR, start, stride, count, block), "hyperslab");
+    }
+  }
+  std::vector<hsize_t> mem_dims{local > 0 ? local : 1};
+  if (components > 1) mem_dims.push_back(static_cast<hsize_t>(components));
+  const hid_t mem_space = H5Screate_simple(static_cast<int>(mem_dims.size()), mem_dims.data(), nullptr);
+  if (local == 0) H5Sselect_none(mem_space);
+  check(H5Dwrite(set, type, mem_space, file_space, transfer_, data), "write " + path);
+  H5Sclose(mem_space);
+  H5Sclose(file_space);
+  H5Dclose(set);
+}
+
+void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global, const GridBox& box,
+                         int components, const double* data) {
+  write_box_typed(path, global, box, components, H5T_NATIVE_DOUBLE, data);
+}
+
+void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global, const GridBox& box,
+                         int components, const std::int64_t* data) {
+  write_box_typed(path, global, box, components, H5T_NATIVE_INT64, data);
+}
+
+void Hdf5File::write_replicated_typed(const std::string& path, hid_t type, const void* data,
+                                      const std::vector<std::int64_t>& shape) {
+  std::vector<hsize_t> dims(shape.begin(), shape.end());
+  const hid_t set = create_dataset(path, type, dims);
+  const hid_t file_space = H5Dget_space(set);
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  if (rank != 0) H5Sselect_none(file_space);
+  const hid_t mem_space = H5Scopy(file_space);
+  check(H5Dwrite(set, type, mem_space, file_space, transfer_, data), "write " + path);
+  H5Sclose(mem_space);
+  H5Sclose(file_space);
+  H5Dclose(set);
+}
+
+void Hdf5File::write_replicated(const std::string& path, const std::vector<double>& data,
+                                const std::vector<std::int64_t>& shape) {
+  write_replicated_typed(path, H5T_NATIVE_DOUBLE, data.data(), shape);
+}
+
+void Hdf5File::write_replicated(const std::string& path, const std::vector<std::int64_t>& data,
+                                const std::vector<std::int64_t>& shape) {
+  write_replicated_typed(path, H5T_NATIVE_INT64, data.data(), shape);
+}
+
+void Hdf5File::write_pieces(const std::string& path, std::int64_t global_size, std::int64_t offset,
+                            const std::vector<double>& piece) {
+  const hid_t set = create_dataset(path, H5T_NATIVE_DOUBLE, {static_cast<hsize_t>(global_size)});
+  const hid_t file_space = H5Dget_space(set);
+  const hsize_t count = piece.size();
+  hsize_t start = static_cast<hsize_t>(offset);
+  if (count == 0) {
+    H5Sselect_none(file_space);
+  } else {
+    check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &start, nullptr, &count, nullptr), "hyperslab");
+  }
+  const hsize_t mem_count = count > 0 ? count : 1;
+  const hid_t mem_space = H5Screate_simple(1, &mem_count, nullptr);
+  if (count == 0) H5Sselect_none(mem_space);
+  check(H5Dwrite(set, H5T_NATIVE_DOUBLE, mem_space, file_space, transfer_, piece.data()), "write " + path);
+  H5Sclose(mem_space);
+  H5Sclose(file_space);
+  H5Dclose(set);
+}
+
+void Hdf5File::write_attribute(const std::string& name, const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.size() + 1);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attribute = H5Acreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(attribute, type, value.c_str()), "attribute " + name);
+  H5Aclose(attribute);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+}  // namespace muscle_emg

@@ -1,0 +1,5 @@
+# Sources of the mesh layer: geometry, decomposition, the fiber grid and the 3D mesh.
+target_sources(muscle_emg_core PRIVATE
+  decomposition.cpp
+  geometry.cpp
+  muscle_mesh.cpp)

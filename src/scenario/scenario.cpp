@@ -1,0 +1,449 @@
+#include "muscle_emg/scenario/scenario.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+namespace muscle_emg {
+
+namespace {
+
+// Levenshtein distance, for "did you mean" hints on unknown keys.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string closest_key(const ParameterRegistry& registry, const std::string& path) {
+  std::string best;
+  std::size_t best_d = 4;  // suggest only near misses
+  for (const auto& k : registry.keys()) {
+    const std::size_t d = edit_distance(k.path, path);
+    if (d < best_d) {
+      best_d = d;
+      best = k.path;
+    }
+  }
+  return best;
+}
+
+// "fiber.stimuli[3].time" -> "fiber.stimuli[].time"
+std::string spec_path_of(const std::string& path) {
+  std::string out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    out += path[i];
+    if (path[i] == '[') {
+      while (i + 1 < path.size() && path[i + 1] != ']') ++i;
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::string part;
+  for (const char c : path) {
+    if (c == '.') {
+      parts.push_back(part);
+      part.clear();
+    } else {
+      part += c;
+    }
+  }
+  parts.push_back(part);
+  return parts;
+}
+
+bool parse_integer(const std::string& text, long* out) {
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || *end != '\0') return false;
+  *out = v;
+  return true;
+}
+
+std::string kind_name(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "no value";
+    default: return "'" + n.Scalar() + "'";
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- ScenarioView
+
+std::string ScenarioView::path(const std::string& key) const { return prefix_ + key; }
+
+const KeySpec& ScenarioView::spec(const std::string& key) const {
+  const KeySpec* s = owner_->registry_->find(spec_prefix_ + key);
+  MUSCLE_EMG_VERIFY(s != nullptr, "scenario key read but never declared: " + spec_prefix_ + key);
+  return *s;
+}
+
+YAML::Node ScenarioView::lookup(const std::string& key) const {
+  YAML::Node n = node_;  // yaml-cpp nodes are handles: rebinding below never edits the tree
+  for (const auto& part : split_path(key)) {
+    if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    YAML::Node child = n[part];
+    if (!child.IsDefined()) return child;
+    n.reset(child);
+  }
+  return n;
+}
+
+YAML::Node ScenarioView::value_or_default(const std::string& key, const KeySpec& s) const {
+  YAML::Node n = lookup(key);
+  if (n.IsDefined()) return n;
+  MUSCLE_EMG_VERIFY(s.default_text.has_value(), "required key missing after validation: " + path(key));
+  return YAML::Load(*s.default_text);
+}
+
+bool ScenarioView::given(const std::string& key) const { return lookup(key).IsDefined(); }
+
+double ScenarioView::real(const std::string& key) const {
+  const KeySpec& s = spec(key);
+  MUSCLE_EMG_VERIFY(s.kind == ValueKind::real, path(key) + " is not a number key");
+  return *parse_quantity(value_or_default(key, s).Scalar(), s.dimension);
+}
+
+long ScenarioView::integer(const std::string& key) const {
+  const KeySpec& s = spec(key);
+  MUSCLE_EMG_VERIFY(s.kind == ValueKind::integer, path(key) + " is not an integer key");
+  long v = 0;
+  parse_integer(value_or_default(key, s).Scalar(), &v);
+  return v;
+}
+
+bool ScenarioView::boolean(const std::string& key) const {
+  const KeySpec& s = spec(key);
+  MUSCLE_EMG_VERIFY(s.kind == ValueKind::boolean, path(key) + " is not a boolean key");
+  return value_or_default(key, s).as<bool>();
+}
+
+std::string ScenarioView::string(const std::string& key) const {
+  const KeySpec& s = spec(key);
+  MUSCLE_EMG_VERIFY(s.kind == ValueKind::string || s.kind == ValueKind::choice,
+                    path(key) + " is not a string key");
+  return value_or_default(key, s).Scalar();
+}
+
+std::vector<double> ScenarioView::reals(const std::string& key) const {
+  const KeySpec& s = spec(key);
+  MUSCLE_EMG_VERIFY(s.kind == ValueKind::real_list, path(key) + " is not a list key");
+  std::vector<double> out;
+  for (const auto& item : value_or_default(key, s)) out.push_back(*parse_quantity(item.Scalar(), s.dimension));
+  return out;
+}
+
+std::vector<long> ScenarioView::integers(const std::string& key) const {
+  const KeySpec& s = spec(key);
+  MUSCLE_EMG_VERIFY(s.kind == ValueKind::integer_list, path(key) + " is not an integer list key");
+  std::vector<long> out;
+  for (const auto& item : value_or_default(key, s)) {
+    long v = 0;
+    parse_integer(item.Scalar(), &v);
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<ScenarioView> ScenarioView::records(const std::string& key) const {
+  const KeySpec& s = spec(key);
+  MUSCLE_EMG_VERIFY(s.kind == ValueKind::records, path(key) + " is not a record list key");
+  std::vector<ScenarioView> out;
+  const YAML::Node list = lookup(key);
+  if (!list.IsDefined()) return out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    out.push_back(ScenarioView(owner_, list[i], path(key) + "[" + std::to_string(i) + "].",
+                               spec_prefix_ + key + "[]."));
+  }
+  return out;
+}
+
+SourceLocation ScenarioView::location(const std::string& key) const {
+  // The deepest part of the key's path that exists in the tree.
+  YAML::Node n = node_;
+  std::string reached = prefix_.empty() ? "" : prefix_.substr(0, prefix_.size() - 1);
+  for (const auto& part : split_path(key)) {
+    if (!n.IsMap() || !n[part].IsDefined()) break;
+    n.reset(n[part]);
+    reached += (reached.empty() ? "" : ".") + part;
+  }
+  return owner_->location_of(n, reached);
+}
+
+void ScenarioView::fail(const std::string& key, const std::string& what, const std::string& expected) const {
+  throw InputError(location(key), path(key), what, expected);
+}
+
+// ---------------------------------------------------------------- Scenario
+
+Scenario::Scenario(std::string file, YAML::Node root, const ParameterRegistry& registry)
+    : ScenarioView(this, root, "", ""), file_(std::move(file)), registry_(&registry), root_(root) {}
+
+Scenario::Scenario(const Scenario& other)
+    : ScenarioView(this, YAML::Clone(other.root_), "", ""),
+      file_(other.file_),
+      registry_(other.registry_),
+      override_locations_(other.override_locations_) {
+  root_ = node_;
+}
+
+Scenario Scenario::from_file(const std::string& file, const std::vector<std::string>& overrides,
+                             const ParameterRegistry& registry) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open the scenario file (expected a readable YAML file)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return from_text(text.str(), file, overrides, registry);
+}
+
+Scenario Scenario::from_text(const std::string& text, const std::string& name,
+                             const std::vector<std::string>& overrides, const ParameterRegistry& registry) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(SourceLocation{name, e.mark.line + 1, e.mark.column + 1}, "",
+                     "YAML syntax error: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) {
+    throw InputError(SourceLocation{name, root.Mark().line + 1, root.Mark().column + 1}, "",
+                     "the scenario is " + kind_name(root), "a map of sections");
+  }
+  Scenario s(name, root, registry);
+  for (std::size_t i = 0; i < overrides.size(); ++i) s.apply_override(overrides[i], static_cast<int>(i) + 1);
+  s.validate();
+  return s;
+}
+
+SourceLocation Scenario::location_of(const YAML::Node& node, const std::string& path) const {
+  for (const auto& [p, loc] : override_locations_) {
+    if (path == p || path.compare(0, p.size() + 1, p + ".") == 0) return loc;
+  }
+  const YAML::Mark m = node.Mark();
+  if (m.is_null()) return SourceLocation{file_, 1, 1};
+  return SourceLocation{file_, m.line + 1, m.column + 1};
+}
+
+void Scenario::apply_override(const std::string& text, int index) {
+  const auto eq = text.find('=');
+  SourceLocation where{"--set", index, 1};
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError(where, "", "'" + text + "' is not an assignment", "--set key.path=value");
+  }
+  const std::string path = text.substr(0, eq);
+  const std::string value = text.substr(eq + 1);
+  where.column = static_cast<int>(eq) + 2;
+  if (!registry_->find(spec_path_of(path))) {
+    const std::string near = closest_key(*registry_, spec_path_of(path));
+    throw InputError(SourceLocation{"--set", index, 1}, path, "unknown key",
+                     near.empty() ? "a key listed in docs/scenario.md" : "'" + near + "'?");
+  }
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw InputError(where, path, "value is not valid YAML: " + e.msg);
+  }
+  // Walk to the parent map, creating sections and stepping into list items ("a.list[2].b").
+  YAML::Node n = root_;
+  const auto parts = split_path(path);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    std::string part = parts[i];
+    const auto bracket = part.find('[');
+    long item = -1;
+    if (bracket != std::string::npos) {
+      parse_integer(part.substr(bracket + 1, part.size() - bracket - 2), &item);
+      part = part.substr(0, bracket);
+    }
+    if (!n[part].IsDefined() || n[part].IsNull()) n[part] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node child = n[part];
+    if (item >= 0) {
+      if (!child.IsSequence() || item >= static_cast<long>(child.size())) {
+        throw InputError(where, path, "there is no item " + std::to_string(item) + " in " + part,
+                         "an index below the list's length");
+      }
+      child.reset(child[static_cast<std::size_t>(item)]);
+    }
+    if (!child.IsMap()) throw InputError(where, path, part + " is not a section");
+    n.reset(child);
+  }
+  n[parts.back()] = parsed;
+  override_locations_[path] = where;
+}
+
+void Scenario::validate() const {
+  validate_map(root_, "", "");
+}
+
+void Scenario::validate_map(const YAML::Node& map, const std::string& prefix,
+                            const std::string& spec_prefix) const {
+  std::set<std::string> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const std::string path = prefix + key;
+    const std::string spec_path = spec_prefix + key;
+    const SourceLocation key_loc = location_of(it->first, path);
+    if (!seen.insert(key).second) throw InputError(key_loc, path, "key given twice");
+    if (const KeySpec* spec = registry_->find(spec_path)) {
+      validate_value(it->second, *spec, path);
+    } else if (registry_->is_section(spec_path)) {
+      if (!it->second.IsMap()) {
+        throw InputError(location_of(it->second, path), path, "section is " + kind_name(it->second),
+                         "a map of keys");
+      }
+      validate_map(it->second, path + ".", spec_path + ".");
+    } else {
+      const std::string near = closest_key(*registry_, spec_path);
+      throw InputError(key_loc, path, "unknown key",
+                       near.empty() ? "a key listed in docs/scenario.md" : "'" + near + "'?");
+    }
+  }
+  // Required keys directly in this map (sections are checked when present or when required below).
+  for (const auto& k : registry_->keys()) {
+    if (k.default_text || k.path.compare(0, spec_prefix.size(), spec_prefix) != 0) continue;
+    const std::string rest = k.path.substr(spec_prefix.size());
+    if (rest.find('[') != std::string::npos) continue;
+    YAML::Node n = map;
+    bool present = true;
+    for (const auto& part : split_path(rest)) {
+      if (!n.IsMap() || !n[part].IsDefined()) {
+        present = false;
+        break;
+      }
+      n.reset(n[part]);
+    }
+    if (!present) {
+      throw InputError(location_of(map, prefix), prefix + rest, "required key is missing",
+                       k.type_description() + ": " + k.doc);
+    }
+  }
+}
+
+void Scenario::validate_value(const YAML::Node& node, const KeySpec& spec, const std::string& path) const {
+  const SourceLocation loc = location_of(node, path);
+  const std::string expected = spec.type_description();
+  auto check_number = [&](const YAML::Node& n) {
+    const SourceLocation here = location_of(n, path);
+    if (!n.IsScalar()) throw InputError(here, path, "value is " + kind_name(n), expected);
+    double v = 0;
+    if (spec.kind == ValueKind::integer || spec.kind == ValueKind::integer_list) {
+      long iv = 0;
+      if (!parse_integer(n.Scalar(), &iv)) {
+        throw InputError(here, path, "'" + n.Scalar() + "' is not an integer", expected);
+      }
+      v = static_cast<double>(iv);
+    } else {
+      std::string why;
+      const auto q = parse_quantity(n.Scalar(), spec.dimension, &why);
+      if (!q) {
+        const std::string units = accepted_units(spec.dimension);
+        throw InputError(here, path, "'" + n.Scalar() + "': " + why,
+                         expected + (units.empty() ? "" : "; units: " + units));
+      }
+      v = *q;
+    }
+    if (!spec.range.contains(v)) {
+      throw InputError(here, path, "'" + n.Scalar() + "' is out of range",
+                       spec.range.describe(spec.dimension));
+    }
+  };
+  switch (spec.kind) {
+    case ValueKind::real:
+    case ValueKind::integer: check_number(node); break;
+    case ValueKind::real_list:
+    case ValueKind::integer_list:
+      if (!node.IsSequence()) throw InputError(loc, path, "value is " + kind_name(node), expected);
+      for (const auto& item : node) check_number(item);
+      break;
+    case ValueKind::boolean: {
+      bool b = false;
+      if (!node.IsScalar() || !YAML::convert<bool>::decode(node, b)) {
+        throw InputError(loc, path, "value is " + kind_name(node), expected);
+      }
+      break;
+    }
+    case ValueKind::string:
+      if (!node.IsScalar()) throw InputError(loc, path, "value is " + kind_name(node), expected);
+      break;
+    case ValueKind::choice:
+      if (!node.IsScalar() ||
+          std::find(spec.choices.begin(), spec.choices.end(), node.Scalar()) == spec.choices.end()) {
+        throw InputError(loc, path, "value is " + kind_name(node), expected);
+      }
+      break;
+    case ValueKind::records:
+      if (!node.IsSequence()) throw InputError(loc, path, "value is " + kind_name(node), expected);
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        const std::string item_path = path + "[" + std::to_string(i) + "]";
+        if (!node[i].IsMap()) {
+          throw InputError(location_of(node[i], item_path), item_path, "item is " + kind_name(node[i]),
+                           "a map of keys");
+        }
+        validate_map(node[i], item_path + ".", spec.path + "[].");
+      }
+      break;
+  }
+}
+
+nlohmann::json Scenario::resolved() const {
+  nlohmann::json out = nlohmann::json::object();
+  std::function<void(const ScenarioView&, const std::string&, nlohmann::json&)> fill;
+  fill = [&](const ScenarioView& view, const std::string& spec_prefix, nlohmann::json& target) {
+    for (const auto& k : registry_->keys()) {
+      if (k.path.compare(0, spec_prefix.size(), spec_prefix) != 0) continue;
+      const std::string rest = k.path.substr(spec_prefix.size());
+      if (rest.find('[') != std::string::npos) continue;
+      if (!k.default_text && !view.given(rest)) continue;
+      nlohmann::json::json_pointer ptr("/" + [&] {
+        std::string p = rest;
+        std::replace(p.begin(), p.end(), '.', '/');
+        return p;
+      }());
+      switch (k.kind) {
+        case ValueKind::real: target[ptr] = view.real(rest); break;
+        case ValueKind::integer: target[ptr] = view.integer(rest); break;
+        case ValueKind::boolean: target[ptr] = view.boolean(rest); break;
+        case ValueKind::string:
+        case ValueKind::choice: target[ptr] = view.string(rest); break;
+        case ValueKind::real_list: target[ptr] = view.reals(rest); break;
+        case ValueKind::integer_list: target[ptr] = view.integers(rest); break;
+        case ValueKind::records: {
+          nlohmann::json items = nlohmann::json::array();
+          for (const auto& item : view.records(rest)) {
+            nlohmann::json obj = nlohmann::json::object();
+            fill(item, k.path + "[].", obj);
+            items.push_back(obj);
+          }
+          target[ptr] = items;
+          break;
+        }
+      }
+    }
+  };
+  fill(*this, "", out);
+  return out;
+}
+
+}  // namespace muscle_emg
