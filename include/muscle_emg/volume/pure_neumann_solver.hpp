@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// Solver for A x = b with a symmetric stiffness matrix A of an insulated domain (pure
+/// Neumann problem): A's null space is the constant vector. The null space is attached to A
+/// (MatSetNullSpace and MatSetTransposeNullSpace, so GMRES works in the complement and the
+/// right-hand side is projected onto the range of A), and every solution is shifted to the
+/// documented reference: zero volume mean, int_Omega x dV = 0 (with the lumped mass m:
+/// x <- x - (m.x)/(m.1)).
+///
+/// The preconditioner (hypre BoomerAMG or PETSc's GAMG) is set up once, on the first solve;
+/// every solve starts from the previous solution (KSPSetInitialGuessNonzero).
+
+#include <string>
+
+#include "muscle_emg/util/petsc.hpp"
+#include "muscle_emg/volume/hexahedral_elements.hpp"
+
+namespace muscle_emg {
+
+struct KrylovParameters {
+  std::string preconditioner = "hypre";  ///< "hypre" (BoomerAMG) or "gamg"
+  double rtol = 1e-8;                    ///< relative tolerance of the preconditioned residual
+  std::string prefix = "phie_";          ///< PETSc options prefix of the KSP
+  std::string petsc_options;             ///< extra PETSc options, given without the prefix
+};
+
+/// Inserts `options` ("-ksp_rtol 1e-8 -pc_type gamg") into PETSc's options database with
+/// `prefix` put after each option's dash ("-phie_ksp_rtol 1e-8 ..."). Not collective, but
+/// call it on every rank with the same text.
+void insert_prefixed_options(const std::string& prefix, const std::string& options);
+
+class PureNeumannSolver {
+ public:
+  /// Collective. Takes ownership of the assembled matrix `A` of the elements' DM.
+  PureNeumannSolver(PetscMat A, const HexElements& elements, const KrylovParameters& parameters);
+
+  /// Collective. Solves A x = b; `x` is the initial guess on entry and the zero-mean solution
+  /// on return. Throws RuntimeError when the solver diverges. Returns the iteration count.
+  int solve(Vec b, Vec x);
+
+  Mat matrix() const { return A_; }
+  KSP ksp() const { return ksp_; }
+  /// Collective. Shifts x to zero volume mean.
+  void remove_mean(Vec x) const;
+
+ private:
+  PetscMat A_;
+  PetscKsp ksp_;
+  PetscVec mass_;
+  double volume_ = 0.0;  ///< [cm^3]
+};
+
+}  // namespace muscle_emg

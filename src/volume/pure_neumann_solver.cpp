@@ -1,0 +1,73 @@
+#include "muscle_emg/volume/pure_neumann_solver.hpp"
+
+#include <sstream>
+
+#include "muscle_emg/util/error.hpp"
+
+namespace muscle_emg {
+
+void insert_prefixed_options(const std::string& prefix, const std::string& options) {
+  std::istringstream in(options);
+  std::string token, text;
+  while (in >> token) {
+    const bool option = token.size() > 1 && token[0] == '-' && (std::isalpha(static_cast<unsigned char>(token[1])));
+    text += (option ? "-" + prefix + token.substr(1) : token) + " ";
+  }
+  if (!text.empty()) MUSCLE_EMG_PETSC(PetscOptionsInsertString(nullptr, text.c_str()));
+}
+
+PureNeumannSolver::PureNeumannSolver(PetscMat A, const HexElements& elements, const KrylovParameters& p)
+    : A_(std::move(A)) {
+  MPI_Comm comm = PetscObjectComm(reinterpret_cast<PetscObject>(A_.get()));
+  MatNullSpace constants = nullptr;
+  MUSCLE_EMG_PETSC(MatNullSpaceCreate(comm, PETSC_TRUE, 0, nullptr, &constants));
+  MUSCLE_EMG_PETSC(MatSetNullSpace(A_, constants));
+  MUSCLE_EMG_PETSC(MatSetTransposeNullSpace(A_, constants));
+  MUSCLE_EMG_PETSC(MatSetNearNullSpace(A_, constants));
+  MUSCLE_EMG_PETSC(MatNullSpaceDestroy(&constants));
+  MUSCLE_EMG_PETSC(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE));
+
+  MUSCLE_EMG_PETSC(DMCreateGlobalVector(elements.dm(), mass_.out()));
+  assemble_lumped_mass(elements, mass_);
+  MUSCLE_EMG_PETSC(VecSum(mass_, &volume_));
+
+  MUSCLE_EMG_PETSC(KSPCreate(comm, ksp_.out()));
+  MUSCLE_EMG_PETSC(KSPSetOptionsPrefix(ksp_, p.prefix.c_str()));
+  MUSCLE_EMG_PETSC(KSPSetOperators(ksp_, A_, A_));
+  MUSCLE_EMG_PETSC(KSPSetType(ksp_, KSPGMRES));
+  MUSCLE_EMG_PETSC(KSPSetTolerances(ksp_, p.rtol, 1e-50, PETSC_DEFAULT, 1000));
+  MUSCLE_EMG_PETSC(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
+  PC pc = nullptr;
+  MUSCLE_EMG_PETSC(KSPGetPC(ksp_, &pc));
+  if (p.preconditioner == "hypre") {
+    MUSCLE_EMG_PETSC(PCSetType(pc, PCHYPRE));
+    MUSCLE_EMG_PETSC(PCHYPRESetType(pc, "boomeramg"));
+  } else {
+    MUSCLE_EMG_VERIFY(p.preconditioner == "gamg", "unknown preconditioner " + p.preconditioner);
+    MUSCLE_EMG_PETSC(PCSetType(pc, PCGAMG));
+  }
+  insert_prefixed_options(p.prefix, p.petsc_options);
+  MUSCLE_EMG_PETSC(KSPSetFromOptions(ksp_));
+}
+
+void PureNeumannSolver::remove_mean(Vec x) const {
+  PetscScalar integral = 0.0;
+  MUSCLE_EMG_PETSC(VecDot(x, mass_, &integral));
+  MUSCLE_EMG_PETSC(VecShift(x, -integral / volume_));
+}
+
+int PureNeumannSolver::solve(Vec b, Vec x) {
+  MUSCLE_EMG_PETSC(KSPSolve(ksp_, b, x));
+  KSPConvergedReason reason;
+  MUSCLE_EMG_PETSC(KSPGetConvergedReason(ksp_, &reason));
+  PetscInt iterations = 0;
+  MUSCLE_EMG_PETSC(KSPGetIterationNumber(ksp_, &iterations));
+  if (reason < 0) {
+    throw RuntimeError("the phi_e solve diverged (" + std::string(KSPConvergedReasons[reason]) + ") after " +
+                       std::to_string(iterations) + " iterations");
+  }
+  remove_mean(x);
+  return static_cast<int>(iterations);
+}
+
+}  // namespace muscle_emg
