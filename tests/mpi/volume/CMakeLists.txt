@@ -1,0 +1,3 @@
+# The 3D solve in parallel: symmetry, rank-count independence, Vm transfer and electrodes
+# with ghost contributions.
+muscle_emg_mpi_test(mpi_volume volume_parallel_test.cpp)
