@@ -2,6 +2,8 @@
 
 #include "muscle_emg/app/simulation.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
+#include "muscle_emg/volume/electrodes.hpp"
+#include "muscle_emg/volume/extracellular_potential.hpp"
 
 namespace muscle_emg {
 
@@ -10,6 +12,8 @@ const ParameterRegistry& scenario_registry() {
     ParameterRegistry r;
     RunParameters::declare(r);
     MeshParameters::declare(r);
+    VolumeParameters::declare(r);
+    ElectrodeParameters::declare(r);
     return r;
   }();
   return registry;

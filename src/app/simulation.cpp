@@ -8,10 +8,13 @@
 #include <iostream>
 
 #include "muscle_emg/app/scenario_keys.hpp"
+#include "muscle_emg/io/emg_file.hpp"
 #include "muscle_emg/io/grid_series.hpp"
 #include "muscle_emg/io/run_report.hpp"
 #include "muscle_emg/util/error.hpp"
 #include "muscle_emg/util/phase_timer.hpp"
+#include "muscle_emg/volume/fiber_to_volume.hpp"
+#include "muscle_emg/volume/potential_flow.hpp"
 
 namespace muscle_emg {
 
@@ -77,6 +80,34 @@ std::string bytes_text(double b) {
   return fmt::format("{:.1f} {}", b, units[u]);
 }
 
+// The 3D EMG phase, built once: fiber directions (potential flow), the phi_e operator, the
+// fiber-to-volume Vm map and the electrodes. Each solve_phi_e projects the fibers' Vm onto the
+// 3D mesh, solves for phi_e from the previous one and records the electrodes.
+struct EmgPhase {
+  EmgPhase(const MuscleMesh& mesh, const VolumeParameters& volume, const ElectrodeParameters& electrode_parameters,
+           const std::string& dir)
+      : flow(mesh),
+        potential(mesh, volume, flow.directions()),
+        to_volume(mesh),
+        electrodes(mesh, electrode_parameters),
+        emg(dir + "/emg.h5", electrodes, mesh.comm()) {
+    MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh.volume_dm(), volume_vm.out()));
+  }
+
+  void solve_phi_e(Vec fiber_vm, double time) {
+    to_volume.map(fiber_vm, volume_vm);
+    potential.solve(volume_vm);
+    emg.record(time, electrodes.sample(potential.phi_e()));
+  }
+
+  PotentialFlow flow;
+  ExtracellularPotential potential;
+  FiberToVolume to_volume;
+  Electrodes electrodes;
+  EmgFile emg;
+  PetscVec volume_vm;  // the fibers' Vm projected onto the 3D nodes [mV]
+};
+
 }  // namespace
 
 Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
@@ -84,7 +115,9 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
       command_line_(command_line),
       scenario_(Scenario::from_file(command_line.scenario_file, command_line.overrides, scenario_registry())),
       mesh_parameters_(MeshParameters::from(scenario_)),
-      run_parameters_(RunParameters::from(scenario_)) {
+      run_parameters_(RunParameters::from(scenario_)),
+      volume_parameters_(VolumeParameters::from(scenario_)),
+      electrode_parameters_(ElectrodeParameters::from(scenario_)) {
   MPI_Comm_size(comm, &ranks_);
   if (!command_line.output_dir.empty()) run_parameters_.directory = command_line.output_dir;
   int planned_ranks = ranks_;
@@ -153,8 +186,9 @@ void Simulation::run() {
     log.info("decomposition " + mesh->decomposition().text());
   }
 
-  // Until the physics lands, an analytic pattern exercises the writers: a pulse leaving the
-  // fibers' middle towards both ends at 4 m/s, Vm = -75 + 100 exp(-((|z - L/2| - v t)/w)^2).
+  // Until the physics lands, an analytic pattern on the fibers exercises the 3D solve and the
+  // writers: a pulse leaving the fibers' middle towards both ends at 4 m/s,
+  // Vm = -75 + 100 exp(-((|z - L/2| - v t)/w)^2).
   const double L = mesh_parameters_.geometry.length;
   auto pattern = [L](double z, double t) {
     const double v = 0.4, w = 0.05 * L;  // [cm/ms], [cm]
@@ -169,10 +203,16 @@ void Simulation::run() {
     for (PetscInt n = 0; n < v.size(); ++n) v[n] = pattern(c[3 * n + 2], t);
   };
 
+  std::unique_ptr<EmgPhase> emg;
+  {
+    auto scope = timer.scope("3D");
+    emg = std::make_unique<EmgPhase>(*mesh, volume_parameters_, electrode_parameters_, dir);
+    log.info(fmt::format("3D: potential flow in {} CG iterations; {} electrodes, a phi_e solve every {} ms",
+                         emg->flow.iterations(), emg->electrodes.size(), volume_parameters_.dt));
+  }
   std::unique_ptr<GridSeries> fibers_out, volume_out;
-  PetscVec fiber_vm, volume_vm;
+  PetscVec fiber_vm;
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh->fiber_dm(), fiber_vm.out()));
-  MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh->volume_dm(), volume_vm.out()));
   {
     auto scope = timer.scope("output");
     if (run_parameters_.write_fibers) {
@@ -186,22 +226,37 @@ void Simulation::run() {
         for (PetscInt j = e.ys; j < e.ys + e.ny; ++j)
           for (PetscInt i = e.xs; i < e.xs + e.nx; ++i) tissue.push_back(mesh->element_tissue(i, j));
       volume_out->write_cell_field("tissue", tissue, 1);
+      volume_out->write_cell_field("fiber_direction", emg->flow.directions_flat(), 3);
     }
   }
 
-  const auto steps = static_cast<long>(std::llround(run_parameters_.end_time / run_parameters_.output_interval));
-  for (long s = 0; s <= steps; ++s) {
-    const double t = std::min(run_parameters_.end_time, s * run_parameters_.output_interval);
-    auto scope = timer.scope("output");
-    fill(mesh->fiber_dm(), fiber_vm, t);
-    fill(mesh->volume_dm(), volume_vm, t);
-    if (fibers_out) fibers_out->write_step(t, {{"Vm", fiber_vm, 1}});
-    if (volume_out) volume_out->write_step(t, {{"Vm", volume_vm, 1}});
+  // Events on one time axis: a 3D solve every volume.dt, output every output.interval
+  // (volume.h5 carries the latest phi_e and the Vm projected for it).
+  const double end = run_parameters_.end_time, dt3 = volume_parameters_.dt, dto = run_parameters_.output_interval;
+  const double eps = 1e-9 * std::min(dt3, dto);
+  long solves = 0, outputs = 0;
+  for (;;) {
+    const double t3 = solves * dt3, to = outputs * dto;
+    const double t = std::min(t3 <= end + eps ? t3 : INFINITY, to <= end + eps ? to : INFINITY);
+    if (!std::isfinite(t)) break;
+    fill(mesh->fiber_dm(), fiber_vm, t);  // stands in for the fiber solve up to t
+    if (std::abs(t - t3) <= eps) {
+      auto scope = timer.scope("3D");
+      emg->solve_phi_e(fiber_vm, t);
+      ++solves;
+    }
+    if (std::abs(t - to) <= eps) {
+      auto scope = timer.scope("output");
+      if (fibers_out) fibers_out->write_step(t, {{"Vm", fiber_vm, 1}});
+      if (volume_out) volume_out->write_step(t, {{"Vm", emg->volume_vm, 1}, {"phi_e", emg->potential.phi_e(), 1}});
+      ++outputs;
+    }
   }
   {
     auto scope = timer.scope("output");
     fibers_out.reset();
     volume_out.reset();
+    emg->emg.close();
   }
 
   const MeshSizes& m = mesh->sizes();
@@ -215,12 +270,21 @@ void Simulation::run() {
   summary["dofs"] = {{"fiber_nodes", m.fiber_grid_nodes()}, {"0D", 4 * m.fiber_grid_nodes()},
                      {"1D", m.fiber_grid_nodes()}, {"3D", m.volume_nodes()}};
   summary["phase_seconds"] = phase_summary(timer, comm_);
+  summary["solver_iterations"] = {
+      {"potential_flow", emg->flow.iterations()},
+      {"phi_e", {{"solves", emg->potential.solves()}, {"total", emg->potential.total_iterations()},
+                 {"mean", emg->potential.solves() ? static_cast<double>(emg->potential.total_iterations()) /
+                                                        static_cast<double>(emg->potential.solves())
+                                                  : 0.0}}}};
   summary["peak_memory_bytes"] = reduce_stats(peak_memory_bytes(), comm_);
   write_json(dir + "/summary.json", summary, comm_);
   for (const auto& [phase, stats] : summary["phase_seconds"].items()) {
     log.info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));
   }
-  log.info(fmt::format("output in {}: fibers.xdmf, volume.xdmf (ParaView: File > Open, pick the Xdmf3 reader)", dir));
+  log.info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average", emg->potential.solves(),
+                       summary["solver_iterations"]["phi_e"]["mean"].get<double>()));
+  log.info(fmt::format("output in {}: fibers.xdmf, volume.xdmf (ParaView: File > Open, pick the Xdmf3 reader), "
+                       "emg.h5 (scripts/plot_emg.py draws it)", dir));
 }
 
 }  // namespace muscle_emg

@@ -12,6 +12,8 @@
 #include "muscle_emg/app/command_line.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
+#include "muscle_emg/volume/electrodes.hpp"
+#include "muscle_emg/volume/extracellular_potential.hpp"
 
 namespace muscle_emg {
 
@@ -45,6 +47,8 @@ class Simulation {
   Scenario scenario_;
   MeshParameters mesh_parameters_;
   RunParameters run_parameters_;
+  VolumeParameters volume_parameters_;
+  ElectrodeParameters electrode_parameters_;
   int ranks_ = 1;
   Decomposition decomposition_;
 };
