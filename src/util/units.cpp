@@ -82,6 +82,7 @@ std::optional<double> parse_quantity(std::string_view text, Dimension d, std::st
     return std::nullopt;
   }
   const std::string_view unit = trim(std::string_view(buffer).substr(end - buffer.c_str()));
+  if (unit.empty()) return value;  // a bare number is in the internal unit
   for (const auto& u : units_of(d)) {
     if (u.symbol == unit) return value * u.to_internal;
   }

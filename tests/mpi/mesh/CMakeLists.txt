@@ -1,0 +1,2 @@
+set(MUSCLE_EMG_EXTRA_RANKS 3 4)
+muscle_emg_mpi_test(test_muscle_mesh_mpi test_muscle_mesh_mpi.cpp)

@@ -1,0 +1,1 @@
+muscle_emg_unit_test(test_decomposition test_decomposition.cpp)

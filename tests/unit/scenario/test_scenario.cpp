@@ -1,0 +1,134 @@
+// The scenario: declared keys, defaults, units, and the located error for every kind of bad input.
+#include <catch2/catch.hpp>
+
+#include "muscle_emg/scenario/scenario.hpp"
+
+using namespace muscle_emg;
+using Catch::Matchers::Contains;
+
+namespace {
+
+ParameterRegistry test_registry() {
+  ParameterRegistry r;
+  r.real("cell.temperature", Dimension::temperature, 6.3, Range::between(-10, 50), "Temperature.");
+  r.real("time.dt", Dimension::time, 1e-3, Range::positive(), "Step.");
+  r.integer("fibers.count_x", 7, Range::at_least(2), "Fibers in x.");
+  r.boolean("output.fibers", true, "Write fibers.");
+  r.choice("geometry.shape", {"cuboid", "spindle"}, "cuboid", "Shape.");
+  r.reals("probe.positions", Dimension::length, {}, Range::non_negative(), "Positions.");
+  r.string("output.directory", std::string("out"), "Directory.");
+  r.real("geometry.length", Dimension::length, std::nullopt, Range::positive(), "Length (required).");
+  r.records("fiber.stimuli", "Stimuli.");
+  r.real("fiber.stimuli[].time", Dimension::time, std::nullopt, Range::non_negative(), "Time.");
+  r.real("fiber.stimuli[].amplitude", Dimension::current_density, 40.0, Range::any(), "Amplitude.");
+  return r;
+}
+
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  const ParameterRegistry r = test_registry();
+  try {
+    Scenario::from_text(text, "s.yaml", overrides, r);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("values, defaults and units", "[scenario]") {
+  const ParameterRegistry r = test_registry();
+  const Scenario s = Scenario::from_text(
+      "geometry:\n  length: 14.8 cm\ntime:\n  dt: 1.5 us\nprobe:\n  positions: [1 mm, 2 cm]\n"
+      "fiber:\n  stimuli:\n    - time: 1 ms\n    - {time: 2 ms, amplitude: 10}\n",
+      "s.yaml", {"cell.temperature=18.5", "fibers.count_x=10"}, r);
+  CHECK(s.real("geometry.length") == Approx(14.8));
+  CHECK(s.real("time.dt") == Approx(1.5e-3));
+  CHECK(s.real("cell.temperature") == Approx(18.5));
+  CHECK(s.integer("fibers.count_x") == 10);
+  CHECK(s.boolean("output.fibers"));
+  CHECK(s.string("geometry.shape") == "cuboid");
+  CHECK_FALSE(s.given("geometry.shape"));
+  CHECK_THAT(s.reals("probe.positions"), Catch::Matchers::Approx(std::vector<double>{0.1, 2.0}));
+  const auto stimuli = s.records("fiber.stimuli");
+  REQUIRE(stimuli.size() == 2);
+  CHECK(stimuli[0].real("amplitude") == Approx(40.0));
+  CHECK(stimuli[1].real("time") == Approx(2.0));
+  CHECK(stimuli[1].path("time") == "fiber.stimuli[1].time");
+  const auto echo = s.resolved();
+  CHECK(echo["time"]["dt"].get<double>() == Approx(1.5e-3));
+  CHECK(echo["fiber"]["stimuli"][1]["amplitude"].get<double>() == Approx(10.0));
+}
+
+TEST_CASE("every kind of bad input names file, line, column and key", "[scenario]") {
+  const std::string ok = "geometry:\n  length: 2 cm\n";
+  SECTION("YAML syntax error, with its line") {
+    CHECK_THAT(error_of("geometry:\n  length: [1, 2\n"), Contains("s.yaml:3:") && Contains("YAML syntax error"));
+  }
+  SECTION("wrong type") {
+    CHECK(error_of(ok + "fibers:\n  count_x: seven\n") ==
+          "s.yaml:4:12: fibers.count_x: 'seven' is not an integer (expected integer)");
+    CHECK_THAT(error_of(ok + "output:\n  fibers: maybe\n"), Contains("s.yaml:4:11: output.fibers") &&
+                                                            Contains("expected true or false"));
+    CHECK_THAT(error_of(ok + "fibers: 3\n"), Contains("s.yaml:3:9: fibers: section is '3'"));
+  }
+  SECTION("out of range") {
+    CHECK(error_of(ok + "cell:\n  temperature: 80\n") ==
+          "s.yaml:4:16: cell.temperature: '80' is out of range (expected in [-10, 50] degC)");
+    CHECK_THAT(error_of(ok + "time:\n  dt: -1 us\n"), Contains("time.dt") && Contains("expected > 0 ms"));
+  }
+  SECTION("wrong unit") {
+    CHECK_THAT(error_of(ok + "time:\n  dt: 3 cm\n"),
+               Contains("s.yaml:4:7: time.dt: '3 cm': unit 'cm' is not a unit of this quantity") &&
+                   Contains("units: ms, s, us"));
+  }
+  SECTION("unknown key, with a suggestion") {
+    CHECK(error_of(ok + "cell:\n  temprature: 7\n") ==
+          "s.yaml:4:3: cell.temprature: unknown key (expected 'cell.temperature'?)");
+    CHECK_THAT(error_of(ok + "nonsense: 1\n"), Contains("s.yaml:3:1: nonsense: unknown key"));
+  }
+  SECTION("unknown --set key") {
+    CHECK(error_of(ok, {"cell.temprature=7"}) == "--set:1:1: cell.temprature: unknown key (expected 'cell.temperature'?)");
+  }
+  SECTION("bad --set value is located on the command line") {
+    CHECK_THAT(error_of(ok, {"time.dt=1 ms", "fibers.count_x=2.5"}),
+               Contains("--set:2:16: fibers.count_x: '2.5' is not an integer"));
+  }
+  SECTION("missing required key") {
+    CHECK_THAT(error_of("time:\n  dt: 1 us\n"), Contains("geometry.length: required key is missing"));
+  }
+  SECTION("bad record member") {
+    CHECK_THAT(error_of(ok + "fiber:\n  stimuli:\n    - {time: 1 ms, colour: red}\n"),
+               Contains("s.yaml:5:20: fiber.stimuli[0].colour: unknown key"));
+    CHECK_THAT(error_of(ok + "fiber:\n  stimuli:\n    - {amplitude: 3}\n"),
+               Contains("fiber.stimuli[0].time: required key is missing"));
+  }
+  SECTION("duplicate key") {
+    CHECK_THAT(error_of(ok + "time:\n  dt: 1 us\n  dt: 2 us\n"), Contains("s.yaml:5:3: time.dt: key given twice"));
+  }
+  SECTION("choice") {
+    CHECK_THAT(error_of("geometry:\n  length: 2 cm\n  shape: sphere\n"), Contains("expected one of: cuboid, spindle"));
+  }
+}
+
+TEST_CASE("cross-key checks report the key's location", "[scenario]") {
+  const ParameterRegistry r = test_registry();
+  const Scenario s = Scenario::from_text("geometry:\n  length: 2 cm\ntime:\n  dt: 1 us\n", "s.yaml", {}, r);
+  try {
+    s.fail("time.dt", "not a divisor of the splitting step", "a divisor of 3 us");
+    FAIL("fail() must throw");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == "s.yaml:4:7: time.dt: not a divisor of the splitting step (expected a divisor of 3 us)");
+  }
+}
+
+TEST_CASE("a missing file is an input error", "[scenario]") {
+  const ParameterRegistry r = test_registry();
+  CHECK_THROWS_AS(Scenario::from_file("/nonexistent/x.yaml", {}, r), InputError);
+}
+
+TEST_CASE("the reference table lists every key with unit and default", "[scenario]") {
+  const std::string table = test_registry().markdown_reference();
+  CHECK_THAT(table, Contains("| `time.dt` | number [ms] | `0.001 ms` | > 0 ms; units: ms, s, us"));
+  CHECK_THAT(table, Contains("`geometry.length` | number [cm] | `(required)`"));
+}

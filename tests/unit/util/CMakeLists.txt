@@ -1,0 +1,1 @@
+muscle_emg_unit_test(test_units test_units.cpp)
