@@ -1,5 +1,7 @@
 #include "muscle_emg/io/grid_series.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <fstream>
 
@@ -10,11 +12,7 @@ namespace muscle_emg {
 
 namespace {
 
-std::string step_name(std::size_t step) {
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "%06zu", step);
-  return buffer;
-}
+std::string step_name(std::size_t step) { return fmt::format("{:06d}", step); }
 
 // The owned nodes of a Vec of `dm` as a contiguous array (components interleaved).
 std::vector<double> owned_values(Vec v) {
