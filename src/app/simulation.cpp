@@ -176,10 +176,10 @@ void Simulation::run() {
   {
     auto scope = timer.scope("output");
     if (run_parameters_.write_fibers) {
-      fibers_out = std::make_unique<GridSeries>(dir, "fibers", mesh->fiber_dm(), GridSeries::Topology::fibers, comm_);
+      fibers_out = std::make_unique<GridSeries>(dir, "fibers", mesh->fiber_dm(), GridSeries::Topology::fibers, mesh->comm());
     }
     if (run_parameters_.write_volume) {
-      volume_out = std::make_unique<GridSeries>(dir, "volume", mesh->volume_dm(), GridSeries::Topology::hexahedra, comm_);
+      volume_out = std::make_unique<GridSeries>(dir, "volume", mesh->volume_dm(), GridSeries::Topology::hexahedra, mesh->comm());
       std::vector<double> tissue;
       const GridBox& e = volume_out->element_box();
       for (PetscInt k = 0; k < e.nz; ++k)

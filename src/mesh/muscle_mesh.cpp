@@ -157,7 +157,7 @@ std::array<GridBox, 2> MuscleMesh::boxes(const MeshParameters& p, const Decompos
 // ---------------------------------------------------------------- construction
 
 MuscleMesh::MuscleMesh(const MeshParameters& parameters, MPI_Comm comm)
-    : comm_(comm), parameters_(parameters), sizes_(MeshSizes::of(parameters)), geometry_(parameters.geometry) {
+    : parameters_(parameters), sizes_(MeshSizes::of(parameters)), geometry_(parameters.geometry) {
   int ranks = 0, rank = 0;
   MPI_Comm_size(comm, &ranks);
   MPI_Comm_rank(comm, &rank);
@@ -171,6 +171,14 @@ MuscleMesh::MuscleMesh(const MeshParameters& parameters, MPI_Comm comm)
   }
   decomposition_ = plan(parameters, ranks, per_node);
   const Decomposition& d = decomposition_;
+
+  // PETSc numbers DMDA parts x fastest, z slowest, which would spread the pz ranks of a fiber
+  // px*py ranks apart, i.e. over different nodes. Renumber so that consecutive ranks of `comm`
+  // (one node under block placement) form whole fiber columns: rank r gets part
+  // (ix, iy, iz) with iz = r % pz fastest, and its PETSc number ix + px (iy + py iz).
+  const int iz = rank % d.pz, ix = (rank / d.pz) % d.px, iy = rank / (d.pz * d.px);
+  MPI_Comm_split(comm, 0, ix + d.px * (iy + d.py * iz), &comm_);
+  comm = comm_;
 
   std::vector<PetscInt> flx(d.px), fly(d.py), flz(d.pz), vlx(d.px), vly(d.py), vlz(d.pz);
   for (int r = 0; r < d.px; ++r) {
@@ -203,6 +211,12 @@ MuscleMesh::MuscleMesh(const MeshParameters& parameters, MPI_Comm comm)
   }
   set_fiber_coordinates();
   set_volume_coordinates();
+}
+
+MuscleMesh::~MuscleMesh() {
+  fiber_dm_.reset();
+  volume_dm_.reset();
+  if (comm_ != MPI_COMM_NULL) MPI_Comm_free(&comm_);
 }
 
 std::array<double, 3> MuscleMesh::volume_axis(PetscInt a, PetscInt muscle_elements) const {

@@ -71,8 +71,12 @@ struct MeshSizes {
 
 class MuscleMesh {
  public:
-  /// Collective on `comm`. Builds both DMDAs with their coordinates.
+  /// Collective on `comm`. Builds both DMDAs with their coordinates, on a renumbered copy of
+  /// `comm` (see comm()).
   MuscleMesh(const MeshParameters& parameters, MPI_Comm comm);
+  ~MuscleMesh();
+  MuscleMesh(const MuscleMesh&) = delete;
+  MuscleMesh& operator=(const MuscleMesh&) = delete;
 
   /// The decomposition `p` would get on `ranks` ranks (no PETSc objects; for --dry-run).
   static Decomposition plan(const MeshParameters& p, int ranks, int ranks_per_node);
@@ -80,6 +84,9 @@ class MuscleMesh {
   static std::array<GridBox, 2> boxes(const MeshParameters& p, const Decomposition& d, int ix, int iy,
                                       int iz);
 
+  /// The communicator of both DMs: the ranks of `comm` renumbered so that consecutive ranks
+  /// hold whole fiber columns (the pz parts of a fiber), which block placement keeps on one
+  /// node. Create every Vec, Mat and KSP that meets the DMs' vectors on this communicator.
   MPI_Comm comm() const { return comm_; }
   const MeshSizes& sizes() const { return sizes_; }
   const Decomposition& decomposition() const { return decomposition_; }
@@ -107,7 +114,7 @@ class MuscleMesh {
   void set_fiber_coordinates();
   void set_volume_coordinates();
 
-  MPI_Comm comm_;
+  MPI_Comm comm_ = MPI_COMM_NULL;
   MeshParameters parameters_;
   MeshSizes sizes_;
   Geometry geometry_;

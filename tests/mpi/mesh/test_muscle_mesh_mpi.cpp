@@ -153,3 +153,26 @@ TEST_CASE("spindle coordinates follow the analytic shape", "[mesh][mpi]") {
       }
   CHECK(all(outer));
 }
+
+TEST_CASE("the ranks of one fiber column are consecutive (one node under block placement)", "[mesh][mpi]") {
+  int size = 1, rank = 0;
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  MeshParameters p = spindle();
+  if (size == 4) p.requested = {1, 2, 2};  // two fiber columns of two ranks each
+  const MuscleMesh mesh(p, PETSC_COMM_WORLD);
+  const int pz = mesh.decomposition().pz;
+  // Every rank's (xs, ys) fiber corner, by world rank.
+  const GridBox& f = mesh.fiber_box();
+  std::vector<PetscInt> mine{f.xs, f.ys, f.zs}, all_boxes(3 * size);
+  MPI_Allgather(mine.data(), 3, MPIU_INT, all_boxes.data(), 3, MPIU_INT, PETSC_COMM_WORLD);
+  bool consecutive = true;
+  for (int r = 0; r < size; ++r) {
+    const int first = r - r % pz;  // the column's first world rank
+    consecutive = consecutive && all_boxes[3 * r] == all_boxes[3 * first] &&
+                  all_boxes[3 * r + 1] == all_boxes[3 * first + 1] &&
+                  (r == first || all_boxes[3 * r + 2] > all_boxes[3 * (r - 1) + 2]);
+  }
+  CHECK(consecutive);
+  if (size == 4) CHECK(mesh.decomposition().text() == "1 x 2 x 2");
+}
