@@ -113,16 +113,21 @@ MeshSizes MeshSizes::of(const MeshParameters& p) {
 
 namespace {
 
-// Ownership along one axis for part r of p: {fiber first, fiber count, volume first, volume count}.
-std::array<PetscInt, 4> axis_ownership(PetscInt muscle_nodes, PetscInt fibers, PetscInt stride,
-                                       PetscInt layers, int p, int r) {
-  const auto [c0, cn] = even_part(static_cast<int>(muscle_nodes), p, r);
-  const PetscInt f0 = stride * c0;
-  const PetscInt f1 = std::min<PetscInt>(fibers, stride * (c0 + cn));
+// Ownership along one axis for part r of p: {fiber first, fiber count, 3D first, 3D count}.
+// The fibers are split evenly (the 0D/1D work is most of the run); a part owns the 3D muscle
+// nodes that coincide with its fibers' mesh lines (a with s a in [f0, f1)), so every fiber
+// node's 3D element has its nodes owned or one ghost away. Layer nodes go to the edge parts.
+std::array<PetscInt, 4> axis_ownership(PetscInt fibers, PetscInt stride, PetscInt layers, int p, int r) {
+  const auto [f0, fn] = even_part(static_cast<int>(fibers), p, r);
+  const PetscInt c0 = (f0 + stride - 1) / stride;
+  const PetscInt c1 = (f0 + fn + stride - 1) / stride;
   const PetscInt v0 = c0 + (r == 0 ? 0 : layers);
-  const PetscInt vn = cn + (r == 0 ? layers : 0) + (r == p - 1 ? layers : 0);
-  return {f0, f1 - f0, v0, vn};
+  const PetscInt vn = (c1 - c0) + (r == 0 ? layers : 0) + (r == p - 1 ? layers : 0);
+  return {f0, fn, v0, vn};
 }
+
+// Parts along an axis such that each holds at least one 3D node: at least `stride` fibers each.
+int max_parts(PetscInt fibers, PetscInt stride) { return static_cast<int>(std::max<PetscInt>(1, fibers / stride)); }
 
 }  // namespace
 
@@ -134,23 +139,25 @@ Decomposition MuscleMesh::plan(const MeshParameters& p, int ranks, int ranks_per
       throw InputError("parallel: px * py * pz = " + std::to_string(d.ranks()) + " but the job has " +
                        std::to_string(ranks) + " ranks (expected a product equal to the rank count)");
     }
-    if (d.px > m.elements_x + 1 || d.py > m.elements_y + 1 || d.pz > m.elements_z + 1) {
-      throw InputError("parallel: " + d.text() + " parts exceed the 3D nodes " +
-                       std::to_string(m.elements_x + 1) + " x " + std::to_string(m.elements_y + 1) +
-                       " x " + std::to_string(m.elements_z + 1) + " (expected at most one part per 3D node)");
+    const int mx = max_parts(m.fibers_x, p.stride_across), my = max_parts(m.fibers_y, p.stride_across);
+    const int mz = max_parts(m.fiber_nodes, p.stride_along);
+    if (d.px > mx || d.py > my || d.pz > mz) {
+      throw InputError("parallel: " + d.text() + " parts are too many for the grid (expected at most " +
+                       std::to_string(mx) + " x " + std::to_string(my) + " x " + std::to_string(mz) +
+                       ": every part needs a stride's worth of fibers and fiber nodes)");
     }
     return d;
   }
-  return Decomposition::choose(ranks, ranks_per_node, static_cast<int>(m.elements_x + 1),
-                               static_cast<int>(m.elements_y + 1), static_cast<int>(m.elements_z + 1));
+  return Decomposition::choose(ranks, ranks_per_node, max_parts(m.fibers_x, p.stride_across),
+                               max_parts(m.fibers_y, p.stride_across), max_parts(m.fiber_nodes, p.stride_along));
 }
 
 std::array<GridBox, 2> MuscleMesh::boxes(const MeshParameters& p, const Decomposition& d, int ix, int iy,
                                          int iz) {
   const MeshSizes m = MeshSizes::of(p);
-  const auto x = axis_ownership(m.elements_x + 1, m.fibers_x, p.stride_across, m.layer_elements, d.px, ix);
-  const auto y = axis_ownership(m.elements_y + 1, m.fibers_y, p.stride_across, m.layer_elements, d.py, iy);
-  const auto z = axis_ownership(m.elements_z + 1, m.fiber_nodes, p.stride_along, 0, d.pz, iz);
+  const auto x = axis_ownership(m.fibers_x, p.stride_across, m.layer_elements, d.px, ix);
+  const auto y = axis_ownership(m.fibers_y, p.stride_across, m.layer_elements, d.py, iy);
+  const auto z = axis_ownership(m.fiber_nodes, p.stride_along, 0, d.pz, iz);
   return {GridBox{x[0], y[0], z[0], x[1], y[1], z[1]}, GridBox{x[2], y[2], z[2], x[3], y[3], z[3]}};
 }
 

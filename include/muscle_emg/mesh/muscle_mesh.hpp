@@ -11,7 +11,8 @@
 ///   muscle in x and y: Vx = Ex + 1 + 2 L nodes, L = the layers' element count. A DMDA with a
 ///   box stencil (hexahedra need the corner ghosts).
 ///
-/// Ownership is aligned: the rank that owns 3D muscle node a owns the fibers s a .. s a + s-1,
+/// Ownership is aligned: fibers (and fiber nodes along z) are split evenly over the parts; a
+/// part owns the 3D muscle nodes on its fibers' mesh lines (node a where fiber s a is its own),
 /// so every fiber node's 3D element has its nodes among the rank's owned or ghost 3D nodes.
 /// Layer nodes go to the first and last ranks of each direction. No rank holds a global array.
 

@@ -41,7 +41,7 @@ TEST_CASE("the boxes of all ranks tile both grids, aligned", "[mesh]") {
   CHECK(m.elements_y == 3);
   CHECK(m.elements_z == 10);
   CHECK(m.volume_x == 4 + 1 + 6);
-  for (const Decomposition d : {Decomposition{1, 1, 1}, Decomposition{2, 3, 2}, Decomposition{5, 4, 11}}) {
+  for (const Decomposition d : {Decomposition{1, 1, 1}, Decomposition{2, 3, 2}, Decomposition{4, 3, 10}}) {
     PetscInt fiber_total = 0, volume_total = 0;
     for (int ix = 0; ix < d.px; ++ix)
       for (int iy = 0; iy < d.py; ++iy)
@@ -64,6 +64,8 @@ TEST_CASE("the boxes of all ranks tile both grids, aligned", "[mesh]") {
           }
         }
     CHECK(fiber_total == m.fiber_grid_nodes());
+    // Fibers are balanced: per axis, part sizes differ by at most one fiber (node).
+    for (int ix = 0; ix < d.px; ++ix) CHECK(std::abs(MuscleMesh::boxes(p, d, ix, 0, 0)[0].nx - 13 / d.px) <= 1);
     CHECK(volume_total == m.volume_nodes());
   }
 }
