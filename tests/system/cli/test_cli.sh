@@ -63,6 +63,8 @@ else
 fi
 plan=$("$bin" good.yaml --dry-run --ranks 4 --set parallel.ranks_per_node=2)
 if [[ "$plan" != *"ranks        4"* ]]; then echo "FAIL dry-run --ranks: '$plan'"; failures=$((failures + 1)); else echo "ok   dry-run --ranks"; fi
+plan=$("$bin" "$src/inputs/biceps_paper.yaml" --dry-run --ranks 27744)
+if [[ "$plan" != *"decomposition 34 x 34 x 24"* ]]; then echo "FAIL paper sizing: '$plan'"; failures=$((failures + 1)); else echo "ok   paper's 27,744 ranks: 34 x 34 x 24"; fi
 expect_error dry_run_too_many "parallel:" good.yaml --dry-run --ranks 100000
 
 # --help and --version.
