@@ -39,13 +39,18 @@ void EmgFile::close() {
   file.write_attribute("needle_names", needles);
   file.write_attribute("grid_names", grids);
   file.write_attribute("grid_faces", faces);
-  file.write_replicated("/time", times_, {T});
-  file.write_replicated("/phi_e", values_, {T, E});
+  // Empty datasets (no electrodes, or no samples) are left out: HDF5's collective write of a
+  // zero-size contiguous dataset fails.
+  auto put = [&file](const std::string& path, const auto& data, const std::vector<std::int64_t>& shape) {
+    if (!data.empty()) file.write_replicated(path, data, shape);
+  };
+  put("/time", times_, {T});
+  put("/phi_e", values_, {T, E});
 
   std::vector<double> xyz;
   std::vector<std::int64_t> grid(E, -1), row(E, -1), column(E, -1);
   for (const Point3& x : electrodes_.positions()) xyz.insert(xyz.end(), x.begin(), x.end());
-  file.write_replicated("/electrodes/position", xyz, {E, 3});
+  put("/electrodes/position", xyz, {E, 3});
   for (std::size_t g = 0; g < p.grids.size(); ++g) {
     const auto& spec = p.grids[g];
     const std::size_t first = electrodes_.grid_offset(g);
@@ -65,13 +70,13 @@ void EmgFile::close() {
       positions.insert(positions.end(), x.begin(), x.end());
     }
     const std::string group = "/grids/" + std::to_string(g);
-    file.write_replicated(group + "/phi_e", signals, {T, R, C});
-    file.write_replicated(group + "/position", positions, {R, C, 3});
-    if (spec.bipolar && R > 1) file.write_replicated(group + "/bipolar", bipolar, {T, R - 1, C});
+    put(group + "/phi_e", signals, {T, R, C});
+    put(group + "/position", positions, {R, C, 3});
+    if (spec.bipolar && R > 1) put(group + "/bipolar", bipolar, {T, R - 1, C});
   }
-  file.write_replicated("/electrodes/grid", grid, {E});
-  file.write_replicated("/electrodes/row", row, {E});
-  file.write_replicated("/electrodes/column", column, {E});
+  put("/electrodes/grid", grid, {E});
+  put("/electrodes/row", row, {E});
+  put("/electrodes/column", column, {E});
   file.flush();
 }
 

@@ -13,8 +13,8 @@ void VolumeParameters::declare(ParameterRegistry& r) {
           "Intracellular conductivity [along, across] the fibers in the muscle (0 in passive layers).");
   r.reals("volume.sigma_e", Dimension::conductivity, {6.7, 6.7}, Range::positive(),
           "Extracellular conductivity [along, across] the fibers in the muscle.");
-  r.choice("volume.preconditioner", {"hypre", "gamg"}, "hypre",
-           "AMG preconditioner of the phi_e GMRES solve: hypre BoomerAMG or PETSc GAMG.");
+  r.choice("volume.preconditioner", {"gamg", "hypre"}, "gamg",
+           "AMG preconditioner of the phi_e GMRES solve: PETSc GAMG (measured fastest here) or hypre BoomerAMG.");
   r.real("volume.rtol", Dimension::none, 1e-8, Range::between(1e-14, 0.1),
          "Relative tolerance of the phi_e solve (preconditioned residual).");
   r.string("volume.petsc", std::string(""),

@@ -33,7 +33,8 @@ def compare(ref_dir, other_dir):
         for key in a:
             x, y = a[key], b[key]
             assert x.shape == y.shape, f"{name}:{key}: shape {x.shape} vs {y.shape}"
-            if key.startswith("mesh") or x.dtype.kind in "iu":
+            # The mesh is exact; fiber_direction comes from a solve (potential flow): tolerance.
+            if (key.startswith("mesh") and key != "mesh/fiber_direction") or x.dtype.kind in "iu":
                 assert np.array_equal(x, y), f"{name}:{key} differs between rank counts"
             else:
                 assert np.allclose(x, y, atol=FIELD_ATOL, rtol=FIELD_RTOL), (

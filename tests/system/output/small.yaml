@@ -15,3 +15,11 @@ fibers:
 tissue:
   layers:
     - {name: fat, thickness: 1 mm, elements: 1, conductivity: 0.4 mS/cm}
+volume:
+  dt: 0.125 ms
+  rtol: 1e-11            # phi_e equal on 1 and 2 ranks to the comparison's 1e-6 mV
+electrodes:
+  needles:
+    - {name: tip, position: [0.05 cm, 0.02 cm, 0.5 cm]}
+  grids:
+    - {name: top, face: y+, rows: 3, columns: 2, spacing: 1 mm, centre: [0 cm, 0.6 cm]}
