@@ -16,7 +16,7 @@ fibers:
 volume:
   stride_across: 3
   stride_along: 3
-  dt: 0.05 ms              # a phi_e solve and EMG sample every 50 us (20 kHz)
+  dt: 0.1 ms               # a phi_e solve and EMG sample every 0.1 ms (10 kHz)
 tissue:
   layers:
     - name: fat

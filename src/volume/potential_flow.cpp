@@ -65,7 +65,7 @@ PotentialFlow::PotentialFlow(const MuscleMesh& mesh) {
   MUSCLE_EMG_PETSC(KSPSetTolerances(ksp, 1e-12, 1e-50, PETSC_DEFAULT, 2000));
   PC pc = nullptr;
   MUSCLE_EMG_PETSC(KSPGetPC(ksp, &pc));
-  MUSCLE_EMG_PETSC(PCSetType(pc, PCHYPRE));
+  MUSCLE_EMG_PETSC(PCSetType(pc, PCGAMG));
   MUSCLE_EMG_PETSC(KSPSetFromOptions(ksp));
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, potential_.out()));
   MUSCLE_EMG_PETSC(VecCopy(values, potential_));  // initial guess with the boundary values

@@ -16,7 +16,7 @@ namespace muscle_emg {
 
 class PotentialFlow {
  public:
-  /// Collective. Assembles and solves the Laplace problem (CG, BoomerAMG, rtol 1e-12).
+  /// Collective. Assembles and solves the Laplace problem (CG, GAMG, rtol 1e-12, options prefix flow_).
   explicit PotentialFlow(const MuscleMesh& mesh);
 
   /// The potential p on the 3D nodes (0 outside the muscle).
