@@ -1,7 +1,7 @@
 #include "muscle_emg/volume/electrodes.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <limits>
 #include <numbers>
 
@@ -25,7 +25,8 @@ void ElectrodeParameters::declare(ParameterRegistry& r) {
   r.real("electrodes.grids[].spacing", Dimension::length, 0.4, Range::positive(),
          "Centre-to-centre distance of neighbouring electrodes.");
   r.reals("electrodes.grids[].centre", Dimension::length, {}, Range::any(),
-          "Grid centre [across, along]: the in-face coordinate across the fibers (x on y faces, y on x faces) and z; default the face's middle.");
+          "Grid centre [across, along]: the in-face coordinate across the fibers (x on y faces, y on x "
+          "faces) and z; default the face's middle.");
   r.real("electrodes.grids[].orientation", Dimension::none, 0.0, Range::between(-360, 360),
          "Rotation of the grid in its face [degrees]; 0 puts the rows along the fibers.");
   r.choice("electrodes.grids[].montage", {"monopolar", "bipolar"}, "bipolar",
@@ -81,9 +82,11 @@ bool find_element(const HexElements& elements, const Range& candidates, const Po
     }
     if (outside) continue;
     Point3 r;
-    const bool converged = face < 0 ? trilinear::invert(x, p, r) : trilinear::invert(x, p, r, face / 2, face % 2);
+    const bool converged =
+        face < 0 ? trilinear::invert(x, p, r) : trilinear::invert(x, p, r, face / 2, face % 2);
     if (!converged) continue;
-    if (r[0] < -slack || r[0] > 1 + slack || r[1] < -slack || r[1] > 1 + slack || r[2] < -slack || r[2] > 1 + slack)
+    if (r[0] < -slack || r[0] > 1 + slack || r[1] < -slack || r[1] > 1 + slack || r[2] < -slack ||
+        r[2] > 1 + slack)
       continue;
     for (double& c : r) c = std::clamp(c, 0.0, 1.0);
     element[0] = ex, element[1] = ey, element[2] = ez;
@@ -152,8 +155,8 @@ Electrodes::Electrodes(const MuscleMesh& mesh, const ElectrodeParameters& p) : m
   for (std::size_t e = 0; e < n; ++e) {
     if (claim[e] == std::numeric_limits<int>::max()) {
       const Point3& q = targets[e].point;
-      throw InputError(fmt::format("electrodes: {} at ({:g}, {:g}, {:g}) cm lies outside the 3D mesh{}", labels_[e],
-                                   q[0], q[1], q[2], targets[e].face < 0 ? "" : " face"));
+      throw InputError(fmt::format("electrodes: {} at ({:g}, {:g}, {:g}) cm lies outside the 3D mesh{}",
+                                   labels_[e], q[0], q[1], q[2], targets[e].face < 0 ? "" : " face"));
     }
     if (claim[e] != rank) continue;
     const Located& l = found[e];
@@ -176,11 +179,13 @@ std::vector<double> Electrodes::sample(Vec phi_e) const {
   for (const auto& [e, l] : owned_) {
     const auto w = trilinear::shape(l.reference);
     double sum = 0.0;
-    for (int a = 0; a < 8; ++a) sum += w[a] * v[l.element[2] + ((a >> 2) & 1)][l.element[1] + ((a >> 1) & 1)][l.element[0] + (a & 1)];
+    for (int a = 0; a < 8; ++a)
+      sum += w[a] * v[l.element[2] + ((a >> 2) & 1)][l.element[1] + ((a >> 1) & 1)][l.element[0] + (a & 1)];
     values[e] = sum;
   }
   MUSCLE_EMG_PETSC(DMDAVecRestoreArrayRead(dm, local_, &v));
-  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, mesh_.comm());
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
+                mesh_.comm());
   return values;
 }
 

@@ -13,12 +13,14 @@ void VolumeParameters::declare(ParameterRegistry& r) {
           "Intracellular conductivity [along, across] the fibers in the muscle (0 in passive layers).");
   r.reals("volume.sigma_e", Dimension::conductivity, {6.7, 6.7}, Range::positive(),
           "Extracellular conductivity [along, across] the fibers in the muscle.");
-  r.choice("volume.preconditioner", {"gamg", "hypre"}, "gamg",
-           "AMG preconditioner of the phi_e GMRES solve: PETSc GAMG (measured fastest here) or hypre BoomerAMG.");
+  r.choice(
+      "volume.preconditioner", {"gamg", "hypre"}, "gamg",
+      "AMG preconditioner of the phi_e GMRES solve: PETSc GAMG (measured fastest here) or hypre BoomerAMG.");
   r.real("volume.rtol", Dimension::none, 1e-8, Range::between(1e-14, 0.1),
          "Relative tolerance of the phi_e solve (preconditioned residual).");
-  r.string("volume.petsc", std::string(""),
-           "Extra PETSc options of the phi_e solve without prefix, e.g. \"-ksp_monitor\" (applied as -phie_*).");
+  r.string(
+      "volume.petsc", std::string(""),
+      "Extra PETSc options of the phi_e solve without prefix, e.g. \"-ksp_monitor\" (applied as -phie_*).");
 }
 
 VolumeParameters VolumeParameters::from(const ScenarioView& s) {
@@ -49,22 +51,29 @@ ExtracellularPotential::ExtracellularPotential(const MuscleMesh& mesh, const Vol
   PetscMat A;
   MUSCLE_EMG_PETSC(DMCreateMatrix(dm, A.out()));
   MUSCLE_EMG_PETSC(DMCreateMatrix(dm, B_.out()));
-  assemble_stiffness(elements, [&](PetscInt ex, PetscInt ey, PetscInt ez, Tensor3& t) {
-    const int tissue = mesh.element_tissue(ex, ey);
-    if (tissue > 0) {
-      const double s = layers[tissue - 1].conductivity;
-      t = transversely_isotropic({0, 0, 1}, s, s);
-      return true;
-    }
-    const Point3& d = directions[elements.local_index(ex, ey, ez)];
-    t = transversely_isotropic(d, p.sigma_i_along + p.sigma_e_along, p.sigma_i_across + p.sigma_e_across);
-    return true;
-  }, A);
-  assemble_stiffness(elements, [&](PetscInt ex, PetscInt ey, PetscInt ez, Tensor3& t) {
-    if (mesh.element_tissue(ex, ey) > 0) return false;
-    t = transversely_isotropic(directions[elements.local_index(ex, ey, ez)], p.sigma_i_along, p.sigma_i_across);
-    return true;
-  }, B_);
+  assemble_stiffness(
+      elements,
+      [&](PetscInt ex, PetscInt ey, PetscInt ez, Tensor3& t) {
+        const int tissue = mesh.element_tissue(ex, ey);
+        if (tissue > 0) {
+          const double s = layers[tissue - 1].conductivity;
+          t = transversely_isotropic({0, 0, 1}, s, s);
+          return true;
+        }
+        const Point3& d = directions[elements.local_index(ex, ey, ez)];
+        t = transversely_isotropic(d, p.sigma_i_along + p.sigma_e_along, p.sigma_i_across + p.sigma_e_across);
+        return true;
+      },
+      A);
+  assemble_stiffness(
+      elements,
+      [&](PetscInt ex, PetscInt ey, PetscInt ez, Tensor3& t) {
+        if (mesh.element_tissue(ex, ey) > 0) return false;
+        t = transversely_isotropic(directions[elements.local_index(ex, ey, ez)], p.sigma_i_along,
+                                   p.sigma_i_across);
+        return true;
+      },
+      B_);
   solver_ = std::make_unique<PureNeumannSolver>(std::move(A), elements, p.solver);
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, phi_e_.out()));
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, rhs_.out()));

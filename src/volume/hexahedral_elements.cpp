@@ -51,7 +51,8 @@ std::array<std::array<double, 8>, 8> element_stiffness(const trilinear::Corners&
     for (int b = 0; b < 8; ++b)
       for (int i = 0; i < 3; ++i) tg[b][i] = t[i][0] * g[b][0] + t[i][1] * g[b][1] + t[i][2] * g[b][2];
     for (int a = 0; a < 8; ++a)
-      for (int b = 0; b < 8; ++b) k[a][b] += dv * (g[a][0] * tg[b][0] + g[a][1] * tg[b][1] + g[a][2] * tg[b][2]);
+      for (int b = 0; b < 8; ++b)
+        k[a][b] += dv * (g[a][0] * tg[b][0] + g[a][1] * tg[b][1] + g[a][2] * tg[b][2]);
   });
   return k;
 }

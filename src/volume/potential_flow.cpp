@@ -20,10 +20,13 @@ PotentialFlow::PotentialFlow(const MuscleMesh& mesh) {
   MUSCLE_EMG_PETSC(DMCreateMatrix(dm, A.out()));
   MUSCLE_EMG_PETSC(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   const Tensor3 identity{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  assemble_stiffness(elements, [&](PetscInt ex, PetscInt ey, PetscInt, Tensor3& t) {
-    t = identity;
-    return mesh.element_tissue(ex, ey) == 0;
-  }, A);
+  assemble_stiffness(
+      elements,
+      [&](PetscInt ex, PetscInt ey, PetscInt, Tensor3& t) {
+        t = identity;
+        return mesh.element_tissue(ex, ey) == 0;
+      },
+      A);
 
   // Nodes outside the muscle (no muscle element touches them) and the fiber-end faces get
   // identity rows: p = 0 outside, p = 0 / 1 on the end faces.
@@ -55,7 +58,8 @@ PotentialFlow::PotentialFlow(const MuscleMesh& mesh) {
   }
   MUSCLE_EMG_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
   MUSCLE_EMG_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
-  MUSCLE_EMG_PETSC(MatZeroRowsColumnsStencil(A, static_cast<PetscInt>(ends.size()), ends.data(), 1.0, values, rhs));
+  MUSCLE_EMG_PETSC(
+      MatZeroRowsColumnsStencil(A, static_cast<PetscInt>(ends.size()), ends.data(), 1.0, values, rhs));
 
   PetscKsp ksp;
   MUSCLE_EMG_PETSC(KSPCreate(mesh.comm(), ksp.out()));

@@ -10,7 +10,8 @@ void insert_prefixed_options(const std::string& prefix, const std::string& optio
   std::istringstream in(options);
   std::string token, text;
   while (in >> token) {
-    const bool option = token.size() > 1 && token[0] == '-' && (std::isalpha(static_cast<unsigned char>(token[1])));
+    const bool option =
+        token.size() > 1 && token[0] == '-' && (std::isalpha(static_cast<unsigned char>(token[1])));
     text += (option ? "-" + prefix + token.substr(1) : token) + " ";
   }
   if (!text.empty()) MUSCLE_EMG_PETSC(PetscOptionsInsertString(nullptr, text.c_str()));

@@ -29,13 +29,13 @@ struct ElectrodeParameters {
   };
   struct Grid {
     std::string name;
-    std::string face = "y+";        ///< x-, x+, y-, y+
-    int rows = 8, columns = 8;      ///< rows along the fibers, columns across
-    double spacing = 0.4;           ///< centre-to-centre distance [cm]
-    double centre_across = 0.0;     ///< in-face coordinate across the fibers [cm]
-    double centre_along = 0.0;      ///< z of the grid centre [cm]
-    double orientation = 0.0;       ///< rotation in the face, degrees (0: rows along z)
-    bool bipolar = true;            ///< also record differences of neighbouring rows
+    std::string face = "y+";     ///< x-, x+, y-, y+
+    int rows = 8, columns = 8;   ///< rows along the fibers, columns across
+    double spacing = 0.4;        ///< centre-to-centre distance [cm]
+    double centre_across = 0.0;  ///< in-face coordinate across the fibers [cm]
+    double centre_along = 0.0;   ///< z of the grid centre [cm]
+    double orientation = 0.0;    ///< rotation in the face, degrees (0: rows along z)
+    bool bipolar = true;         ///< also record differences of neighbouring rows
   };
   std::vector<Needle> needles;
   std::vector<Grid> grids;

@@ -23,12 +23,12 @@ class ScenarioView;
 
 /// The scenario's `volume.*` keys of the 3D solve.
 struct VolumeParameters {
-  double dt = 0.5;                  ///< interval between 3D solves [ms]
-  double sigma_i_along = 8.93;      ///< intracellular conductivity along the fibers [mS/cm]
-  double sigma_i_across = 0.893;    ///< ... across the fibers [mS/cm]
-  double sigma_e_along = 6.7;       ///< extracellular conductivity along the fibers [mS/cm]
-  double sigma_e_across = 6.7;      ///< ... across the fibers [mS/cm]
-  KrylovParameters solver;          ///< GMRES + AMG, options under prefix "phie_"
+  double dt = 0.5;                ///< interval between 3D solves [ms]
+  double sigma_i_along = 8.93;    ///< intracellular conductivity along the fibers [mS/cm]
+  double sigma_i_across = 0.893;  ///< ... across the fibers [mS/cm]
+  double sigma_e_along = 6.7;     ///< extracellular conductivity along the fibers [mS/cm]
+  double sigma_e_across = 6.7;    ///< ... across the fibers [mS/cm]
+  KrylovParameters solver;        ///< GMRES + AMG, options under prefix "phie_"
 
   static void declare(ParameterRegistry& registry);
   static VolumeParameters from(const ScenarioView& scenario);

@@ -18,10 +18,10 @@
 namespace muscle_emg {
 
 struct KrylovParameters {
-  std::string preconditioner = "gamg";   ///< "gamg" (PETSc) or "hypre" (BoomerAMG)
-  double rtol = 1e-8;                    ///< relative tolerance of the preconditioned residual
-  std::string prefix = "phie_";          ///< PETSc options prefix of the KSP
-  std::string petsc_options;             ///< extra PETSc options, given without the prefix
+  std::string preconditioner = "gamg";  ///< "gamg" (PETSc) or "hypre" (BoomerAMG)
+  double rtol = 1e-8;                   ///< relative tolerance of the preconditioned residual
+  std::string prefix = "phie_";         ///< PETSc options prefix of the KSP
+  std::string petsc_options;            ///< extra PETSc options, given without the prefix
 };
 
 /// Inserts `options` ("-ksp_rtol 1e-8 -pc_type gamg") into PETSc's options database with

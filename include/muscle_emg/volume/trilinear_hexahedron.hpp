@@ -66,7 +66,8 @@ inline Jacobian jacobian(const Corners& x, const Point3& r) {
     for (int i = 0; i < 3; ++i)
       for (int d = 0; d < 3; ++d) j.J[i][d] += x[a][i] * g[a][d];
   const Matrix3& m = j.J;
-  j.det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+  j.det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+          m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
   const double s = 1.0 / j.det;
   j.inv[0][0] = s * (m[1][1] * m[2][2] - m[1][2] * m[2][1]);
@@ -86,7 +87,8 @@ inline std::array<Point3, 8> physical_gradients(const Point3& r, const Jacobian&
   const auto g = reference_gradients(r);
   std::array<Point3, 8> p{};
   for (int a = 0; a < 8; ++a)
-    for (int i = 0; i < 3; ++i) p[a][i] = g[a][0] * j.inv[0][i] + g[a][1] * j.inv[1][i] + g[a][2] * j.inv[2][i];
+    for (int i = 0; i < 3; ++i)
+      p[a][i] = g[a][0] * j.inv[0][i] + g[a][1] * j.inv[1][i] + g[a][2] * j.inv[2][i];
   return p;
 }
 
@@ -109,7 +111,8 @@ void gauss(int n, F&& f) {
 /// that axis stays at `fixed_value` (a point on a face) and only the other two physical
 /// components of p are matched. Returns false when Newton does not converge; `r` then holds
 /// the last iterate. Converged points outside [0, 1]^3 lie outside the element.
-inline bool invert(const Corners& x, const Point3& p, Point3& r, int fixed_axis = -1, double fixed_value = 0.0) {
+inline bool invert(const Corners& x, const Point3& p, Point3& r, int fixed_axis = -1,
+                   double fixed_value = 0.0) {
   r = {0.5, 0.5, 0.5};
   if (fixed_axis >= 0) r[fixed_axis] = fixed_value;
   double scale = 0.0;  // element size for the stopping test

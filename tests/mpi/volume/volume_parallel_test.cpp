@@ -1,9 +1,9 @@
 // The 3D part on 1 and 2 ranks: a centred fiber gives a symmetric phi_e that equals the
 // one-rank solution to solver tolerance; the fiber-to-volume map keeps constants and linear
 // fields across rank boundaries; electrodes sample linear fields exactly where they are.
+#include <petscdmda.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <petscdmda.h>
 
 #include "muscle_emg/util/error.hpp"
 #include "muscle_emg/volume/electrodes.hpp"
@@ -96,7 +96,8 @@ TEST_CASE("a centred fiber gives a symmetric phi_e, equal on 1 and 2 ranks") {
           asymmetry = std::max(asymmetry, std::abs(v - mirror));
         rank_difference = std::max(rank_difference, std::abs(v - serial[i + M * (j + N * k)]));
       }
-  INFO("max |phi_e| " << scale << " mV, asymmetry " << asymmetry << ", difference to one rank " << rank_difference);
+  INFO("max |phi_e| " << scale << " mV, asymmetry " << asymmetry << ", difference to one rank "
+                      << rank_difference);
   CHECK(scale > 1.0);
   CHECK(asymmetry < 1e-7 * scale);
   CHECK(rank_difference < 1e-7 * scale);
@@ -114,7 +115,9 @@ TEST_CASE("fiber-to-volume map: constants everywhere and linear fields inside ar
   double constant_error = 0.0, linear_error = 0.0, outside = 0.0;
   for (int pass = 0; pass < 2; ++pass) {
     // Pass 0: Vm = -75; pass 1: Vm linear in the fiber-grid indices.
-    auto f = [&](double i, double j, double k) { return pass == 0 ? -75.0 : 2.0 * i - 3.0 * j + 0.5 * k + 1.0; };
+    auto f = [&](double i, double j, double k) {
+      return pass == 0 ? -75.0 : 2.0 * i - 3.0 * j + 0.5 * k + 1.0;
+    };
     fill_fibers(mesh, fiber, [&](PetscInt i, PetscInt j, PetscInt k, double) { return f(i, j, k); });
     map.map(fiber, volume);
     const PetscScalar*** v = nullptr;
@@ -130,7 +133,8 @@ TEST_CASE("fiber-to-volume map: constants everywhere and linear fields inside ar
             continue;
           }
           const double expected = f(s * a, s * c, sz * k);
-          const bool interior = a > 0 && a < m.elements_x && c > 0 && c < m.elements_y && k > 0 && k < m.volume_z - 1;
+          const bool interior =
+              a > 0 && a < m.elements_x && c > 0 && c < m.elements_y && k > 0 && k < m.volume_z - 1;
           if (pass == 0) constant_error = std::max(constant_error, std::abs(v[k][j][i] - expected));
           if (pass == 1 && interior) linear_error = std::max(linear_error, std::abs(v[k][j][i] - expected));
         }
@@ -169,7 +173,8 @@ TEST_CASE("electrodes in a curved spindle with a fat layer: located, on the surf
   const Electrodes electrodes(mesh, e);
   REQUIRE(electrodes.size() == 2 + 15);
   for (int n = 0; n < 2; ++n)
-    for (int i = 0; i < 3; ++i) CHECK(electrodes.positions()[n][i] == Approx(e.needles[n].position[i]).margin(1e-10));
+    for (int i = 0; i < 3; ++i)
+      CHECK(electrodes.positions()[n][i] == Approx(e.needles[n].position[i]).margin(1e-10));
   // Grid electrodes: on the outer surface (radius R(z) + 0.2 up to the bilinear facets).
   double facet = 0.0;
   for (std::size_t n = 2; n < electrodes.size(); ++n) {
@@ -191,7 +196,8 @@ TEST_CASE("electrodes in a curved spindle with a fat layer: located, on the surf
   {
     VecReadView c(coordinates);
     VecWriteView v(phi);
-    for (PetscInt n = 0; n < v.size(); ++n) v[n] = 1.5 * c[3 * n] - 0.7 * c[3 * n + 1] + 0.3 * c[3 * n + 2] + 2.0;
+    for (PetscInt n = 0; n < v.size(); ++n)
+      v[n] = 1.5 * c[3 * n] - 0.7 * c[3 * n + 1] + 0.3 * c[3 * n + 2] + 2.0;
   }
   const std::vector<double> values = electrodes.sample(phi);
   for (std::size_t n = 0; n < electrodes.size(); ++n) {

@@ -27,7 +27,8 @@ namespace {
 
 // Largest deviation of phi_e from the line-source potential at probes 3..6 elements away from
 // the fiber, relative to the largest reference value there; and the fitted constant shift.
-std::array<double, 2> line_source_deviation(double si_along, double si_across, double se_along, double se_across) {
+std::array<double, 2> line_source_deviation(double si_along, double si_across, double se_along,
+                                            double se_across) {
   MeshParameters p;
   p.geometry.shape = Shape::cuboid;
   p.geometry.length = 8.0;

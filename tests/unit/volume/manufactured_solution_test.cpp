@@ -15,7 +15,9 @@ using namespace muscle_emg;
 namespace {
 
 const Point3 k{1.3, 0.9, 0.7};
-double u(const Point3& x) { return std::sin(k[0] * x[0]) * std::cos(k[1] * x[1]) * std::sin(k[2] * x[2] + 0.3); }
+double u(const Point3& x) {
+  return std::sin(k[0] * x[0]) * std::cos(k[1] * x[1]) * std::sin(k[2] * x[2] + 0.3);
+}
 Point3 grad_u(const Point3& x) {
   const double s0 = std::sin(k[0] * x[0]), c0 = std::cos(k[0] * x[0]);
   const double s1 = std::sin(k[1] * x[1]), c1 = std::cos(k[1] * x[1]);
@@ -72,14 +74,16 @@ void add_boundary_flux(const HexElements& elements, const Tensor3& M, Vec b) {
             const Point3 a{J[0][t1], J[1][t1], J[2][t1]}, c{J[0][t2], J[1][t2], J[2][t2]};
             Point3 n{a[1] * c[2] - a[2] * c[1], a[2] * c[0] - a[0] * c[2], a[0] * c[1] - a[1] * c[0]};
             const Point3 p = trilinear::map(x, r);
-            const double out = (p[0] - centre[0]) * n[0] + (p[1] - centre[1]) * n[1] + (p[2] - centre[2]) * n[2];
+            const double out =
+                (p[0] - centre[0]) * n[0] + (p[1] - centre[1]) * n[1] + (p[2] - centre[2]) * n[2];
             if (out < 0) n = {-n[0], -n[1], -n[2]};  // |n| = the area element
             const Point3 gu = grad_u(p);
             double flux = 0.0;
             for (int q = 0; q < 3; ++q) flux += n[q] * (M[q][0] * gu[0] + M[q][1] * gu[1] + M[q][2] * gu[2]);
             const auto N = trilinear::shape(r);
             for (int node = 0; node < 8; ++node)
-              v[ez + ((node >> 2) & 1)][ey + ((node >> 1) & 1)][ex + (node & 1)] += gw[i] * gw[j] * flux * N[node];
+              v[ez + ((node >> 2) & 1)][ey + ((node >> 1) & 1)][ex + (node & 1)] +=
+                  gw[i] * gw[j] * flux * N[node];
           }
       }
   });
@@ -140,22 +144,28 @@ std::array<double, 2> solve_on_spindle(int elements_per_direction) {
   const Tensor3 M = tensor();
   PetscMat A;
   MUSCLE_EMG_PETSC(DMCreateMatrix(mesh.volume_dm(), A.out()));
-  assemble_stiffness(elements, [&](PetscInt, PetscInt, PetscInt, Tensor3& t) {
-    t = M;
-    return true;
-  }, A);
+  assemble_stiffness(
+      elements,
+      [&](PetscInt, PetscInt, PetscInt, Tensor3& t) {
+        t = M;
+        return true;
+      },
+      A);
   PetscVec b, x;
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh.volume_dm(), b.out()));
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh.volume_dm(), x.out()));
   MUSCLE_EMG_PETSC(VecSet(b, 0.0));
   MUSCLE_EMG_PETSC(VecSet(x, 0.0));
-  assemble_load(elements, [&](const Point3& q) {
-    const auto h = hessian_u(q);
-    double f = 0.0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) f -= M[i][j] * h[i][j];
-    return f;
-  }, b);
+  assemble_load(
+      elements,
+      [&](const Point3& q) {
+        const auto h = hessian_u(q);
+        double f = 0.0;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) f -= M[i][j] * h[i][j];
+        return f;
+      },
+      b);
   add_boundary_flux(elements, M, b);
   KrylovParameters kp;
   kp.rtol = 1e-11;

@@ -81,8 +81,9 @@ TEST_CASE("potential flow in a spindle follows the lateral surface (away from th
       worst_interior = std::max(worst_interior, angle_degrees(d, t));
     }
   });
-  INFO("largest angle to the surface-following direction: surface elements " << worst << " deg, interior "
-       << worst_interior << " deg; the z axis deviates up to " << worst_axis << " deg");
+  INFO("largest angle to the surface-following direction: surface elements "
+       << worst << " deg, interior " << worst_interior << " deg; the z axis deviates up to " << worst_axis
+       << " deg");
   CHECK(worst_axis > 15.0);  // the test geometry is clearly curved
   CHECK(worst < 2.5);
   CHECK(worst_interior < 2.5);
