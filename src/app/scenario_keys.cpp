@@ -1,6 +1,7 @@
 #include "muscle_emg/app/scenario_keys.hpp"
 
 #include "muscle_emg/app/simulation.hpp"
+#include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
 
 namespace muscle_emg {
@@ -10,6 +11,7 @@ const ParameterRegistry& scenario_registry() {
     ParameterRegistry r;
     RunParameters::declare(r);
     MeshParameters::declare(r);
+    HodgkinHuxleyParameters::declare(r);
     return r;
   }();
   return registry;

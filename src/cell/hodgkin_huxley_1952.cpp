@@ -1,0 +1,168 @@
+// The Hodgkin-Huxley 1952 model: parameters and the vectorized Heun kernel. This file is
+// compiled with ${MUSCLE_EMG_KERNEL_FLAGS} (-O3 -ffast-math -fopenmp-simd -march=native); the
+// reference formulation (rhs, rates, scalar kernel) lives in hodgkin_huxley_1952_reference.cpp,
+// compiled without them.
+#include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
+
+#include <cmath>
+
+#include "muscle_emg/scenario/scenario.hpp"
+#include "muscle_emg/util/error.hpp"
+
+namespace muscle_emg {
+
+// ---------------------------------------------------------------- parameters
+
+void HodgkinHuxleyParameters::declare(ParameterRegistry& r) {
+  r.real("cell.temperature", Dimension::temperature, 6.3, Range::between(-20, 50),
+         "Temperature of the cells; all gating rates scale by q10^((T - reference_temperature)/10).");
+  r.real("cell.q10", Dimension::none, 3.0, Range::positive(),
+         "Factor by which the gating rates grow per 10 degC (Hodgkin-Huxley 1952: 3).");
+  r.real("cell.reference_temperature", Dimension::temperature, 6.3, Range::between(-20, 50),
+         "Temperature at which the gating rates are the published ones (Hodgkin-Huxley: 6.3 degC).");
+  r.real("cell.capacitance", Dimension::capacitance_density, 1.0, Range::positive(),
+         "Membrane capacitance Cm per membrane area.");
+  r.real("cell.g_na", Dimension::conductance_density, 120.0, Range::non_negative(),
+         "Maximal sodium conductance g_Na per membrane area.");
+  r.real("cell.g_k", Dimension::conductance_density, 36.0, Range::non_negative(),
+         "Maximal potassium conductance g_K per membrane area.");
+  r.real("cell.g_l", Dimension::conductance_density, 0.3, Range::non_negative(),
+         "Leak conductance g_L per membrane area.");
+  r.real("cell.resting_potential", Dimension::voltage, -75.0, Range::between(-200, 100),
+         "Resting potential E_R; the rates are functions of Vm - E_R and the reversal potentials offsets "
+         "from it.");
+  r.real("cell.e_na_offset", Dimension::voltage, 115.0, Range::any(), "Sodium reversal potential minus E_R.");
+  r.real("cell.e_k_offset", Dimension::voltage, -12.0, Range::any(),
+         "Potassium reversal potential minus E_R.");
+  r.real("cell.e_l_offset", Dimension::voltage, 10.613, Range::any(),
+         "Leak reversal potential minus E_R (10.613 mV: zero net current at rest).");
+}
+
+HodgkinHuxleyParameters HodgkinHuxleyParameters::from(const ScenarioView& s) {
+  HodgkinHuxleyParameters p;
+  p.temperature = s.real("cell.temperature");
+  p.q10 = s.real("cell.q10");
+  p.reference_temperature = s.real("cell.reference_temperature");
+  p.capacitance = s.real("cell.capacitance");
+  p.g_na = s.real("cell.g_na");
+  p.g_k = s.real("cell.g_k");
+  p.g_l = s.real("cell.g_l");
+  p.resting_potential = s.real("cell.resting_potential");
+  p.e_na_offset = s.real("cell.e_na_offset");
+  p.e_k_offset = s.real("cell.e_k_offset");
+  p.e_l_offset = s.real("cell.e_l_offset");
+  return p;
+}
+
+double HodgkinHuxleyParameters::rate_factor() const {
+  return std::pow(q10, (temperature - reference_temperature) / 10.0);
+}
+
+HodgkinHuxley1952::HodgkinHuxley1952(const HodgkinHuxleyParameters& p)
+    : parameters_(p), phi_(p.rate_factor()), inv_cm_(1.0 / p.capacitance) {
+  MUSCLE_EMG_VERIFY(p.capacitance > 0.0, "the membrane capacitance must be positive");
+  MUSCLE_EMG_VERIFY(p.q10 > 0.0, "q10 must be positive");
+}
+
+// ---------------------------------------------------------------- the vectorized kernel
+
+namespace {
+
+/// What the kernel reads per rate evaluation, copied by value so that the loop sees constants.
+struct KernelConstants {
+  double phi, e_r, e_na, e_k, e_l, g_na, g_k, g_l, inv_cm;
+};
+
+KernelConstants kernel_constants(const HodgkinHuxleyParameters& p, double phi, double inv_cm) {
+  return {phi, p.resting_potential, p.e_na(), p.e_k(), p.e_l(), p.g_na, p.g_k, p.g_l, inv_cm};
+}
+
+constexpr double exp_half = 1.6487212707001281468;                 // e^0.5
+constexpr double exp_minus_three_halves = 0.22313016014842982893;  // e^-1.5
+
+/// x / (e^x - 1) from x and ex = e^x, without branches: near 0 its Bernoulli series
+/// (|x| < 0.25 through x^10; the next term is below 3e-17), elsewhere the quotient, whose
+/// denominator is set to 1 where the series is used so that no lane computes 0/0.
+[[gnu::always_inline]] inline double exprel_inverse_blend(double x, double ex) {
+  const bool near_zero = std::abs(x) < 0.25;
+  const double x2 = x * x;
+  const double series =
+      1.0 - 0.5 * x +
+      x2 * (1.0 / 12.0 +
+            x2 * (-1.0 / 720.0 + x2 * (1.0 / 30240.0 + x2 * (-1.0 / 1209600.0 + x2 * (1.0 / 47900160.0)))));
+  const double denominator = near_zero ? 1.0 : ex - 1.0;
+  const double quotient = x / denominator;
+  return near_zero ? series : quotient;
+}
+
+/// The six rates from two exponentials: a = e^((25 - v)/10) and b = e^(-v/720), whose powers
+/// b^40, b^36 and b^9 are e^(-v/18), e^(-v/20) and e^(-v/80).
+[[gnu::always_inline]] inline GateRates shared_rates(const KernelConstants& c, double vm) {
+  const double v = vm - c.e_r;
+  const double x_m = (25.0 - v) * 0.1;
+  const double x_n = (10.0 - v) * 0.1;
+  const double a = std::exp(x_m);
+  const double b = std::exp(v * (-1.0 / 720.0));
+  const double b2 = b * b, b4 = b2 * b2, b8 = b4 * b4, b9 = b8 * b;
+  const double b18 = b9 * b9, b36 = b18 * b18, b40 = b36 * b4;
+  return {c.phi * exprel_inverse_blend(x_m, a),
+          c.phi * 4.0 * b40,
+          c.phi * 0.07 * b36,
+          c.phi / (a * exp_half + 1.0),
+          c.phi * 0.1 * exprel_inverse_blend(x_n, a * exp_minus_three_halves),
+          c.phi * 0.125 * b9};
+}
+
+struct Derivatives {
+  double vm, m, h, n;
+};
+
+[[gnu::always_inline]] inline Derivatives derivatives(const KernelConstants& c, double vm, double m, double h,
+                                                      double n, double i_stim) {
+  const GateRates r = shared_rates(c, vm);
+  const double m3 = m * m * m;
+  const double n2 = n * n;
+  const double i_ion =
+      c.g_na * m3 * h * (vm - c.e_na) + c.g_k * (n2 * n2) * (vm - c.e_k) + c.g_l * (vm - c.e_l);
+  return {(i_stim - i_ion) * c.inv_cm, r.alpha_m - (r.alpha_m + r.beta_m) * m,
+          r.alpha_h - (r.alpha_h + r.beta_h) * h, r.alpha_n - (r.alpha_n + r.beta_n) * n};
+}
+
+template <bool with_stimulus>
+void heun_loop(const KernelConstants c, double dt, std::size_t count, double* __restrict vm,
+               double* __restrict m, double* __restrict h, double* __restrict n,
+               const double* __restrict i_stim) {
+  const double half_dt = 0.5 * dt;
+#pragma omp simd
+  for (std::size_t i = 0; i < count; ++i) {
+    const double s = with_stimulus ? i_stim[i] : 0.0;
+    const double v0 = vm[i], m0 = m[i], h0 = h[i], n0 = n[i];
+    const Derivatives d0 = derivatives(c, v0, m0, h0, n0, s);
+    const Derivatives d1 = derivatives(c, v0 + dt * d0.vm, m0 + dt * d0.m, h0 + dt * d0.h, n0 + dt * d0.n, s);
+    vm[i] = v0 + half_dt * (d0.vm + d1.vm);
+    m[i] = m0 + half_dt * (d0.m + d1.m);
+    h[i] = h0 + half_dt * (d0.h + d1.h);
+    n[i] = n0 + half_dt * (d0.n + d1.n);
+  }
+}
+
+}  // namespace
+
+void HodgkinHuxley1952::heun_step(double dt, std::size_t count, double* vm, double* m, double* h, double* n,
+                                  const double* i_stim) const {
+  const KernelConstants c = kernel_constants(parameters_, phi_, inv_cm_);
+  if (i_stim != nullptr) {
+    heun_loop<true>(c, dt, count, vm, m, h, n, i_stim);
+  } else {
+    heun_loop<false>(c, dt, count, vm, m, h, n, nullptr);
+  }
+}
+
+void HodgkinHuxley1952::rates_vectorized(std::size_t count, const double* __restrict vm,
+                                         GateRates* __restrict out) const {
+  const KernelConstants c = kernel_constants(parameters_, phi_, inv_cm_);
+#pragma omp simd
+  for (std::size_t i = 0; i < count; ++i) out[i] = shared_rates(c, vm[i]);
+}
+
+}  // namespace muscle_emg
