@@ -5,7 +5,9 @@
 #include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
 
 #include <cmath>
+#include <string>
 
+#include "exprel_inverse.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
 #include "muscle_emg/util/error.hpp"
 
@@ -80,46 +82,43 @@ KernelConstants kernel_constants(const HodgkinHuxleyParameters& p, double phi, d
 constexpr double exp_half = 1.6487212707001281468;                 // e^0.5
 constexpr double exp_minus_three_halves = 0.22313016014842982893;  // e^-1.5
 
-/// x / (e^x - 1) from x and ex = e^x, without branches: near 0 its Bernoulli series
-/// (|x| < 0.25 through x^10; the next term is below 3e-17), elsewhere the quotient, whose
-/// denominator is set to 1 where the series is used so that no lane computes 0/0.
-[[gnu::always_inline]] inline double exprel_inverse_blend(double x, double ex) {
-  const bool near_zero = std::abs(x) < 0.25;
-  const double x2 = x * x;
-  const double series =
-      1.0 - 0.5 * x +
-      x2 * (1.0 / 12.0 +
-            x2 * (-1.0 / 720.0 + x2 * (1.0 / 30240.0 + x2 * (-1.0 / 1209600.0 + x2 * (1.0 / 47900160.0)))));
-  const double denominator = near_zero ? 1.0 : ex - 1.0;
-  const double quotient = x / denominator;
-  return near_zero ? series : quotient;
-}
-
-/// The six rates from two exponentials: a = e^((25 - v)/10) and b = e^(-v/720), whose powers
-/// b^40, b^36 and b^9 are e^(-v/18), e^(-v/20) and e^(-v/80).
-[[gnu::always_inline]] inline GateRates shared_rates(const KernelConstants& c, double vm) {
+/// The six rates. Shared (the production form): two exponentials, a = e^((25 - v)/10) and
+/// b = e^(-v/720), whose powers b^40, b^36 and b^9 are e^(-v/18), e^(-v/20) and e^(-v/80).
+/// Not shared: six exponentials, the textbook form (kept for the benchmark's comparison).
+template <bool shared>
+[[gnu::always_inline]] inline GateRates kernel_rates(const KernelConstants& c, double vm) {
   const double v = vm - c.e_r;
   const double x_m = (25.0 - v) * 0.1;
   const double x_n = (10.0 - v) * 0.1;
   const double a = std::exp(x_m);
-  const double b = std::exp(v * (-1.0 / 720.0));
-  const double b2 = b * b, b4 = b2 * b2, b8 = b4 * b4, b9 = b8 * b;
-  const double b18 = b9 * b9, b36 = b18 * b18, b40 = b36 * b4;
-  return {c.phi * exprel_inverse_blend(x_m, a),
-          c.phi * 4.0 * b40,
-          c.phi * 0.07 * b36,
-          c.phi / (a * exp_half + 1.0),
-          c.phi * 0.1 * exprel_inverse_blend(x_n, a * exp_minus_three_halves),
-          c.phi * 0.125 * b9};
+  if constexpr (shared) {
+    const double b = std::exp(v * (-1.0 / 720.0));
+    const double b2 = b * b, b4 = b2 * b2, b8 = b4 * b4, b9 = b8 * b;
+    const double b18 = b9 * b9, b36 = b18 * b18, b40 = b36 * b4;
+    return {c.phi * exprel::blend(x_m, a),
+            c.phi * 4.0 * b40,
+            c.phi * 0.07 * b36,
+            c.phi / (a * exp_half + 1.0),
+            c.phi * 0.1 * exprel::blend(x_n, a * exp_minus_three_halves),
+            c.phi * 0.125 * b9};
+  } else {
+    return {c.phi * exprel::blend(x_m, a),
+            c.phi * 4.0 * std::exp(v * (-1.0 / 18.0)),
+            c.phi * 0.07 * std::exp(v * (-1.0 / 20.0)),
+            c.phi / (std::exp((30.0 - v) * 0.1) + 1.0),
+            c.phi * 0.1 * exprel::blend(x_n, std::exp(x_n)),
+            c.phi * 0.125 * std::exp(v * (-1.0 / 80.0))};
+  }
 }
 
 struct Derivatives {
   double vm, m, h, n;
 };
 
+template <bool shared>
 [[gnu::always_inline]] inline Derivatives derivatives(const KernelConstants& c, double vm, double m, double h,
                                                       double n, double i_stim) {
-  const GateRates r = shared_rates(c, vm);
+  const GateRates r = kernel_rates<shared>(c, vm);
   const double m3 = m * m * m;
   const double n2 = n * n;
   const double i_ion =
@@ -128,7 +127,7 @@ struct Derivatives {
           r.alpha_h - (r.alpha_h + r.beta_h) * h, r.alpha_n - (r.alpha_n + r.beta_n) * n};
 }
 
-template <bool with_stimulus>
+template <bool with_stimulus, bool shared>
 void heun_loop(const KernelConstants c, double dt, std::size_t count, double* __restrict vm,
                double* __restrict m, double* __restrict h, double* __restrict n,
                const double* __restrict i_stim) {
@@ -137,8 +136,9 @@ void heun_loop(const KernelConstants c, double dt, std::size_t count, double* __
   for (std::size_t i = 0; i < count; ++i) {
     const double s = with_stimulus ? i_stim[i] : 0.0;
     const double v0 = vm[i], m0 = m[i], h0 = h[i], n0 = n[i];
-    const Derivatives d0 = derivatives(c, v0, m0, h0, n0, s);
-    const Derivatives d1 = derivatives(c, v0 + dt * d0.vm, m0 + dt * d0.m, h0 + dt * d0.h, n0 + dt * d0.n, s);
+    const Derivatives d0 = derivatives<shared>(c, v0, m0, h0, n0, s);
+    const Derivatives d1 =
+        derivatives<shared>(c, v0 + dt * d0.vm, m0 + dt * d0.m, h0 + dt * d0.h, n0 + dt * d0.n, s);
     vm[i] = v0 + half_dt * (d0.vm + d1.vm);
     m[i] = m0 + half_dt * (d0.m + d1.m);
     h[i] = h0 + half_dt * (d0.h + d1.h);
@@ -146,23 +146,49 @@ void heun_loop(const KernelConstants c, double dt, std::size_t count, double* __
   }
 }
 
+/// Both loop variants exist so that the stimulus test is outside the loop.
+template <bool shared>
+void heun_step_with(const KernelConstants& c, double dt, std::size_t count, double* vm, double* m, double* h,
+                    double* n, const double* i_stim) {
+  if (i_stim != nullptr) {
+    heun_loop<true, shared>(c, dt, count, vm, m, h, n, i_stim);
+  } else {
+    heun_loop<false, shared>(c, dt, count, vm, m, h, n, nullptr);
+  }
+}
+
 }  // namespace
 
 void HodgkinHuxley1952::heun_step(double dt, std::size_t count, double* vm, double* m, double* h, double* n,
                                   const double* i_stim) const {
-  const KernelConstants c = kernel_constants(parameters_, phi_, inv_cm_);
-  if (i_stim != nullptr) {
-    heun_loop<true>(c, dt, count, vm, m, h, n, i_stim);
-  } else {
-    heun_loop<false>(c, dt, count, vm, m, h, n, nullptr);
-  }
+  heun_step_with<true>(kernel_constants(parameters_, phi_, inv_cm_), dt, count, vm, m, h, n, i_stim);
+}
+
+void HodgkinHuxley1952::heun_step_unshared(double dt, std::size_t count, double* vm, double* m, double* h,
+                                           double* n, const double* i_stim) const {
+  heun_step_with<false>(kernel_constants(parameters_, phi_, inv_cm_), dt, count, vm, m, h, n, i_stim);
 }
 
 void HodgkinHuxley1952::rates_vectorized(std::size_t count, const double* __restrict vm,
                                          GateRates* __restrict out) const {
   const KernelConstants c = kernel_constants(parameters_, phi_, inv_cm_);
 #pragma omp simd
-  for (std::size_t i = 0; i < count; ++i) out[i] = shared_rates(c, vm[i]);
+  for (std::size_t i = 0; i < count; ++i) out[i] = kernel_rates<true>(c, vm[i]);
+}
+
+std::string HodgkinHuxley1952::kernel_build() {
+  std::string isa = "scalar x86-64";
+#if defined(__AVX512F__)
+  isa = "AVX-512F";
+#elif defined(__AVX2__)
+  isa = "AVX2";
+#endif
+#if defined(__FAST_MATH__)
+  const char* math = ", -ffast-math: exp from glibc libmvec (vector variants _ZGV*_exp)";
+#else
+  const char* math = ", no -ffast-math: scalar libm exp";
+#endif
+  return std::string("g++ ") + __VERSION__ + ", " + isa + math;
 }
 
 }  // namespace muscle_emg

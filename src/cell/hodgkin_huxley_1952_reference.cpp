@@ -1,25 +1,29 @@
-// The Hodgkin-Huxley 1952 model in its reference form: six libm exponentials per rate
-// evaluation, no sharing, no fast-math. Compiled without vector flags (-fno-tree-vectorize):
-// heun_step_reference() is the scalar baseline of bench/cell and the reference of the tests;
-// rhs() is what the tests' CVODE solutions integrate.
+// The Hodgkin-Huxley 1952 model in its reference form: six libm exp calls per rate evaluation,
+// no sharing, no fast-math, the singularity by a branch (series or quotient). Compiled without vector flags
+// (-fno-tree-vectorize): heun_step_reference() is the scalar baseline of bench/cell and the reference of the
+// tests; rhs() is what the tests' CVODE solutions integrate.
 #include <algorithm>
 #include <cmath>
 
+#include "exprel_inverse.hpp"
 #include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
 #include "muscle_emg/util/error.hpp"
 
 namespace muscle_emg {
 
-double HodgkinHuxley1952::exprel_inverse(double x) { return x == 0.0 ? 1.0 : x / std::expm1(x); }
+double HodgkinHuxley1952::exprel_inverse(double x) {
+  return std::abs(x) < exprel::series_limit ? exprel::series(x) : x / (std::exp(x) - 1.0);
+}
 
 GateRates HodgkinHuxley1952::rates(double vm) const {
   const double v = vm - parameters_.resting_potential;
-  return {phi_ * exprel_inverse((25.0 - v) / 10.0),
-          phi_ * 4.0 * std::exp(-v / 18.0),
-          phi_ * 0.07 * std::exp(-v / 20.0),
-          phi_ / (std::exp((30.0 - v) / 10.0) + 1.0),
-          phi_ * 0.1 * exprel_inverse((10.0 - v) / 10.0),
-          phi_ * 0.125 * std::exp(-v / 80.0)};
+  // Constant divisors as multiplications (no -ffast-math here to do it): a fair scalar baseline.
+  return {phi_ * exprel_inverse((25.0 - v) * 0.1),
+          phi_ * 4.0 * std::exp(v * (-1.0 / 18.0)),
+          phi_ * 0.07 * std::exp(v * (-1.0 / 20.0)),
+          phi_ / (std::exp((30.0 - v) * 0.1) + 1.0),
+          phi_ * 0.1 * exprel_inverse((10.0 - v) * 0.1),
+          phi_ * 0.125 * std::exp(v * (-1.0 / 80.0))};
 }
 
 double HodgkinHuxley1952::ionic_current(double vm, double m, double h, double n) const {

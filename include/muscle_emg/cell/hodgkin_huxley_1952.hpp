@@ -26,16 +26,20 @@
 ///   evaluated branch-free: both its Bernoulli series (|x| < 0.25, through x^10, truncation
 ///   < 1e-16) and the quotient (with the denominator replaced by 1 where the series is taken,
 ///   so no lane ever divides 0 by 0) are computed and one is selected (a vector blend).
-///   g++ 12.2 -fopt-info-vec on this file: "loop vectorized using 32 byte vectors" for both
-///   loop variants (with and without a stimulus array), the exponentials calling glibc's
-///   libmvec _ZGVdN4v_exp (AVX2, 4 doubles per call); see docs/cell.md for the figures.
+///   Evidence (g++ 12.2, -march=native on the AMD EPYC of these machines, -fopt-info-vec):
+///   "loop vectorized using 64 byte vectors" for both loop variants (with and without a
+///   stimulus array), plus an epilogue "using 32 byte vectors"; the object calls glibc 2.36's
+///   libmvec _ZGVeN8v_exp (AVX-512, 8 doubles) in the main loop, _ZGVdN4v_exp in the epilogue
+///   and scalar exp only for the last < 4 cells. kernel_build() says how a binary was built.
 /// - heun_step_reference(): the plain scalar loop, the benchmark baseline and the test
-///   reference: libm exp/expm1 for all six rates, no sharing, compiled without vector flags
-///   (-fno-tree-vectorize, no -ffast-math); x/(e^x - 1) = x/expm1(x), and 1 at x = 0.
+///   reference: six libm exp calls per rate evaluation, no sharing, compiled without vector
+///   flags (-fno-tree-vectorize, no -ffast-math); x/(e^x - 1) by a branch between the same
+///   series and the quotient.
 /// Both agree to about 1e-13 relative (tests/unit/cell).
 
 #include <array>
 #include <cstddef>
+#include <string>
 
 namespace muscle_emg {
 
@@ -97,6 +101,10 @@ class HodgkinHuxley1952 {
   /// The arrays must not overlap.
   void heun_step(double dt, std::size_t count, double* vm, double* m, double* h, double* n,
                  const double* i_stim) const;
+  /// The same vectorized step with six exponentials per rate evaluation instead of two (the
+  /// textbook form); it exists to measure what sharing exponentials gains (bench/cell).
+  void heun_step_unshared(double dt, std::size_t count, double* vm, double* m, double* h, double* n,
+                          const double* i_stim) const;
   /// The same step by the plain scalar reference kernel (libm exp, six exponentials).
   void heun_step_reference(double dt, std::size_t count, double* vm, double* m, double* h, double* n,
                            const double* i_stim) const;
@@ -104,13 +112,17 @@ class HodgkinHuxley1952 {
   /// Ionic current density I_ion [uA/cm^2] (positive outward) at vm [mV].
   double ionic_current(double vm, double m, double h, double n) const;
 
-  /// The rates at vm [mV], reference form (libm exp and expm1, six exponentials).
+  /// The rates at vm [mV], reference form (six libm exp calls).
   GateRates rates(double vm) const;
   /// The rates as the vectorized kernel computes them (shared exponentials, branch-free
   /// singularity treatment), for `count` potentials; compiled with the kernel's flags.
   void rates_vectorized(std::size_t count, const double* vm, GateRates* out) const;
 
-  /// x / (exp(x) - 1), continued by its limit 1 at x = 0: the reference form (x / expm1(x)).
+  /// Compiler, instruction set and exp implementation the vectorized kernel was built with.
+  static std::string kernel_build();
+
+  /// x / (exp(x) - 1), continued by its limit 1 at x = 0 (reference form: the Bernoulli series
+  /// for |x| < 0.25, the quotient with libm exp elsewhere; accurate to a few ulp).
   static double exprel_inverse(double x);
 
  private:
