@@ -84,7 +84,7 @@ class HodgkinHuxley1952 {
 
   /// The model's steady state {Vm [mV], m, h, n}: the gates at their steady values and Vm the
   /// root of I_ion(Vm, m_inf, h_inf, n_inf) = 0 next to E_R. With the default constants that
-  /// root lies 0.0062 mV above E_R, because E_L - E_R = 10.613 mV is rounded; there rhs() is
+  /// root lies 0.0036 mV above E_R, because E_L - E_R = 10.613 mV is rounded; there rhs() is
   /// zero to rounding, whereas at Vm = E_R exactly dVm/dt would be 0.0042 mV/ms.
   std::array<double, 4> rest_state() const;
   /// {m, h, n} in steady state at the potential vm [mV]: alpha / (alpha + beta).
