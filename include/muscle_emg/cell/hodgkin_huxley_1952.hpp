@@ -30,7 +30,8 @@
 ///   "loop vectorized using 64 byte vectors" for both loop variants (with and without a
 ///   stimulus array), plus an epilogue "using 32 byte vectors"; the object calls glibc 2.36's
 ///   libmvec _ZGVeN8v_exp (AVX-512, 8 doubles) in the main loop, _ZGVdN4v_exp in the epilogue
-///   and scalar exp only for the last < 4 cells. kernel_build() says how a binary was built.
+///   and scalar exp only for the last < 4 cells; the main loop body's only branch is its back
+///   edge (selects are vcmppd masks). kernel_build() says how a binary was built.
 /// - heun_step_reference(): the plain scalar loop, the benchmark baseline and the test
 ///   reference: six libm exp calls per rate evaluation, no sharing, compiled without vector
 ///   flags (-fno-tree-vectorize, no -ffast-math); x/(e^x - 1) by a branch between the same
