@@ -69,7 +69,8 @@ endif()
 # ---- the library: one source list per layer (src/<layer>/CMakeLists.txt) ----
 add_library(muscle_emg_core STATIC)
 target_include_directories(muscle_emg_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_compile_options(muscle_emg_core PRIVATE -Wall -Wextra -Wpedantic)
+# -Wno-restrict: GCC 12 false positive on std::string appends (GCC bug 105651).
+target_compile_options(muscle_emg_core PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
 target_link_libraries(muscle_emg_core PUBLIC
   PkgConfig::PETSC MPI::MPI_CXX MPI::MPI_C hdf5::hdf5 yaml-cpp
   nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt)
