@@ -18,12 +18,9 @@ double HodgkinHuxley1952::exprel_inverse(double x) {
 GateRates HodgkinHuxley1952::rates(double vm) const {
   const double v = vm - parameters_.resting_potential;
   // Constant divisors as multiplications (no -ffast-math here to do it): a fair scalar baseline.
-  return {phi_ * exprel_inverse((25.0 - v) * 0.1),
-          phi_ * 4.0 * std::exp(v * (-1.0 / 18.0)),
-          phi_ * 0.07 * std::exp(v * (-1.0 / 20.0)),
-          phi_ / (std::exp((30.0 - v) * 0.1) + 1.0),
-          phi_ * 0.1 * exprel_inverse((10.0 - v) * 0.1),
-          phi_ * 0.125 * std::exp(v * (-1.0 / 80.0))};
+  return {phi_ * exprel_inverse((25.0 - v) * 0.1),       phi_ * 4.0 * std::exp(v * (-1.0 / 18.0)),
+          phi_ * 0.07 * std::exp(v * (-1.0 / 20.0)),     phi_ / (std::exp((30.0 - v) * 0.1) + 1.0),
+          phi_ * 0.1 * exprel_inverse((10.0 - v) * 0.1), phi_ * 0.125 * std::exp(v * (-1.0 / 80.0))};
 }
 
 double HodgkinHuxley1952::ionic_current(double vm, double m, double h, double n) const {
