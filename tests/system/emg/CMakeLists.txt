@@ -1,0 +1,6 @@
+# emg.h5 end to end: the demo (shortened) on 2 ranks; datasets consistent with each other and
+# with phi_e in volume.h5 interpolated independently at the electrodes; plot_emg.py draws it.
+add_test(NAME system:emg_file_and_plot
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_emg.sh $<TARGET_FILE:muscle-emg> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(system:emg_file_and_plot PROPERTIES PROCESSORS 2)
