@@ -5,4 +5,4 @@ muscle_emg_unit_test(unit_volume
   potential_flow_test.cpp
   manufactured_solution_test.cpp
   line_source_test.cpp
-)
+  volume_parameters_test.cpp)
