@@ -22,7 +22,7 @@ namespace {
 
 struct Result {
   PetscInt dofs;
-  double setup_seconds, first_seconds, solve_seconds, iterations;
+  double flow_seconds, setup_seconds, first_seconds, solve_seconds, iterations;
 };
 
 Result run(int elements, const std::string& preconditioner, const std::string& options) {
@@ -38,6 +38,7 @@ Result run(int elements, const std::string& preconditioner, const std::string& o
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   const PotentialFlow flow(mesh);
+  const auto t_flow = clock::now();
   VolumeParameters v;
   v.solver.preconditioner = preconditioner;
   v.solver.petsc_options = options;
@@ -72,7 +73,7 @@ Result run(int elements, const std::string& preconditioner, const std::string& o
   PetscInt M = 0, N = 0, P = 0;
   MUSCLE_EMG_PETSC(DMDAGetInfo(mesh.volume_dm(), nullptr, &M, &N, &P, nullptr, nullptr, nullptr, nullptr,
                                nullptr, nullptr, nullptr, nullptr, nullptr));
-  return {M * N * P, seconds(t0, t1), seconds(t2, t3), seconds(t3, t4) / repeats,
+  return {M * N * P, seconds(t0, t_flow), seconds(t_flow, t1), seconds(t2, t3), seconds(t3, t4) / repeats,
           static_cast<double>(iterations) / repeats};
 }
 
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
     for (const auto& [pc, options] : configurations) {
       PetscPrintf(PETSC_COMM_WORLD, "\n%s %s\n", pc.c_str(),
                   options.empty() ? "(defaults)" : options.c_str());
-      PetscPrintf(PETSC_COMM_WORLD, "%9s %9s %8s %10s %10s %12s %10s\n", "3D DOFs", "setup s", "first s",
+      PetscPrintf(PETSC_COMM_WORLD, "%9s %8s %9s %8s %10s %10s %12s %10s\n", "3D DOFs", "flow s", "assemble s", "first s",
                   "solve s", "iterations", "us per DOF", "vs first");
       double baseline = 0.0;
       for (int e : {8, 12, 16, 24, 32, 40, 48}) {
@@ -106,8 +107,8 @@ int main(int argc, char** argv) {
         const Result r = run(e, pc, options);
         const double per_dof = 1e6 * r.solve_seconds / static_cast<double>(r.dofs);
         if (baseline == 0.0) baseline = per_dof;
-        PetscPrintf(PETSC_COMM_WORLD, "%9d %9.3f %8.3f %10.4f %10.1f %12.3f %9.2fx\n",
-                    static_cast<int>(r.dofs), r.setup_seconds, r.first_seconds, r.solve_seconds, r.iterations,
+        PetscPrintf(PETSC_COMM_WORLD, "%9d %8.3f %10.3f %8.3f %10.4f %10.1f %12.3f %9.2fx\n",
+                    static_cast<int>(r.dofs), r.flow_seconds, r.setup_seconds, r.first_seconds, r.solve_seconds, r.iterations,
                     per_dof, per_dof / baseline);
       }
     }
