@@ -73,8 +73,8 @@ Result run(int elements, const std::string& preconditioner, const std::string& o
   PetscInt M = 0, N = 0, P = 0;
   MUSCLE_EMG_PETSC(DMDAGetInfo(mesh.volume_dm(), nullptr, &M, &N, &P, nullptr, nullptr, nullptr, nullptr,
                                nullptr, nullptr, nullptr, nullptr, nullptr));
-  return {M * N * P, seconds(t0, t_flow), seconds(t_flow, t1), seconds(t2, t3), seconds(t3, t4) / repeats,
-          static_cast<double>(iterations) / repeats};
+  return {M * N * P,       seconds(t0, t_flow),       seconds(t_flow, t1),
+          seconds(t2, t3), seconds(t3, t4) / repeats, static_cast<double>(iterations) / repeats};
 }
 
 }  // namespace
@@ -91,16 +91,17 @@ int main(int argc, char** argv) {
          "-pc_hypre_boomeramg_coarsen_type HMIS -pc_hypre_boomeramg_interp_type ext+i "
          "-pc_hypre_boomeramg_strong_threshold 0.5 -pc_hypre_boomeramg_P_max 4 "
          "-pc_hypre_boomeramg_agg_nl 1"},
-        {"gamg", ""},
+        {"gamg", "-pc_gamg_square_graph 1"},
         {"gamg", "-pc_gamg_threshold 0.02 -pc_gamg_agg_nsmooths 1"},
+        {"gamg", ""},
     };
     PetscPrintf(PETSC_COMM_WORLD,
                 "phi_e solve, GMRES rtol 1e-8, %d rank(s), sizes up to %d elements across\n", ranks, largest);
     for (const auto& [pc, options] : configurations) {
       PetscPrintf(PETSC_COMM_WORLD, "\n%s %s\n", pc.c_str(),
                   options.empty() ? "(defaults)" : options.c_str());
-      PetscPrintf(PETSC_COMM_WORLD, "%9s %8s %9s %8s %10s %10s %12s %10s\n", "3D DOFs", "flow s", "assemble s", "first s",
-                  "solve s", "iterations", "us per DOF", "vs first");
+      PetscPrintf(PETSC_COMM_WORLD, "%9s %8s %9s %8s %10s %10s %12s %10s\n", "3D DOFs", "flow s",
+                  "assemble s", "first s", "solve s", "iterations", "us per DOF", "vs first");
       double baseline = 0.0;
       for (int e : {8, 12, 16, 24, 32, 40, 48}) {
         if (e > largest) break;
@@ -108,8 +109,8 @@ int main(int argc, char** argv) {
         const double per_dof = 1e6 * r.solve_seconds / static_cast<double>(r.dofs);
         if (baseline == 0.0) baseline = per_dof;
         PetscPrintf(PETSC_COMM_WORLD, "%9d %8.3f %10.3f %8.3f %10.4f %10.1f %12.3f %9.2fx\n",
-                    static_cast<int>(r.dofs), r.flow_seconds, r.setup_seconds, r.first_seconds, r.solve_seconds, r.iterations,
-                    per_dof, per_dof / baseline);
+                    static_cast<int>(r.dofs), r.flow_seconds, r.setup_seconds, r.first_seconds,
+                    r.solve_seconds, r.iterations, per_dof, per_dof / baseline);
       }
     }
   }

@@ -249,6 +249,7 @@ void Simulation::run() {
       auto scope = timer.scope("output");
       if (fibers_out) fibers_out->write_step(t, {{"Vm", fiber_vm, 1}});
       if (volume_out) volume_out->write_step(t, {{"Vm", emg->volume_vm, 1}, {"phi_e", emg->potential.phi_e(), 1}});
+      emg->emg.flush();
       ++outputs;
     }
   }

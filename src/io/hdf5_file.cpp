@@ -1,5 +1,7 @@
 #include "muscle_emg/io/hdf5_file.hpp"
 
+#include <algorithm>
+
 #include "muscle_emg/mesh/muscle_mesh.hpp"
 #include "muscle_emg/util/error.hpp"
 
@@ -47,6 +49,59 @@ hid_t Hdf5File::create_dataset(const std::string& path, hid_t type, const std::v
   H5Sclose(space);
   H5Pclose(links);
   return checked(set, "create dataset " + path);
+}
+
+void Hdf5File::append_row(const std::string& path, const std::vector<double>& row,
+                          const std::vector<std::int64_t>& row_shape) {
+  hsize_t row_size = 1;
+  for (const std::int64_t n : row_shape) row_size *= static_cast<hsize_t>(n);
+  MUSCLE_EMG_VERIFY(row_size > 0 && row.size() == row_size, "append_row: " + path + " has the wrong row size");
+  std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(1, 8192 / row_size)};
+  for (const std::int64_t n : row_shape) {
+    dims.push_back(static_cast<hsize_t>(n));
+    max_dims.push_back(static_cast<hsize_t>(n));
+    chunk.push_back(static_cast<hsize_t>(n));
+  }
+  hid_t set = -1;
+  if (H5Lexists(file_, path.c_str(), H5P_DEFAULT) > 0) {
+    set = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
+  } else {
+    const hid_t links = checked(H5Pcreate(H5P_LINK_CREATE), "link list");
+    H5Pset_create_intermediate_group(links, 1);
+    const hid_t layout = checked(H5Pcreate(H5P_DATASET_CREATE), "dataset creation list");
+    check(H5Pset_chunk(layout, static_cast<int>(chunk.size()), chunk.data()), "chunk " + path);
+    const hid_t space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
+                                "dataspace");
+    set = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, links, layout, H5P_DEFAULT);
+    H5Sclose(space);
+    H5Pclose(layout);
+    H5Pclose(links);
+    checked(set, "create dataset " + path);
+  }
+  hid_t file_space = H5Dget_space(set);
+  H5Sget_simple_extent_dims(file_space, dims.data(), nullptr);
+  H5Sclose(file_space);
+  const hsize_t rows = dims[0];
+  dims[0] = rows + 1;
+  check(H5Dset_extent(set, dims.data()), "extend " + path);
+  file_space = H5Dget_space(set);
+  std::vector<hsize_t> start(dims.size(), 0), count(dims.begin(), dims.end());
+  start[0] = rows;
+  count[0] = 1;
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  const hid_t mem_space = H5Screate_simple(1, &row_size, nullptr);
+  if (rank == 0) {
+    check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+          "hyperslab");
+  } else {
+    H5Sselect_none(file_space);
+    H5Sselect_none(mem_space);
+  }
+  check(H5Dwrite(set, H5T_NATIVE_DOUBLE, mem_space, file_space, transfer_, row.data()), "write " + path);
+  H5Sclose(mem_space);
+  H5Sclose(file_space);
+  H5Dclose(set);
 }
 
 void Hdf5File::write_box_typed(const std::string& path, const std::array<std::int64_t, 3>& global,

@@ -48,6 +48,15 @@ PureNeumannSolver::PureNeumannSolver(PetscMat A, const HexElements& elements, co
     MUSCLE_EMG_PETSC(PCSetType(pc, PCGAMG));
   }
   insert_prefixed_options(p.prefix, p.petsc_options);
+  PetscBool given = PETSC_FALSE;
+  MUSCLE_EMG_PETSC(PetscOptionsHasName(nullptr, p.prefix.c_str(), "-pc_gamg_square_graph", &given));
+  if (p.preconditioner == "gamg" && !given) {
+    // No graph squaring: slower coarsening, a 1.5x dearer setup, but 8-9 instead of 14
+    // iterations and less time per solve (bench/volume). (PETSc 3.18 declares
+    // PCGAMGSetSquareGraph but does not define it: set the option.) volume.petsc overrides.
+    const std::string name = "-" + p.prefix + "pc_gamg_square_graph";
+    MUSCLE_EMG_PETSC(PetscOptionsSetValue(nullptr, name.c_str(), "0"));
+  }
   MUSCLE_EMG_PETSC(KSPSetFromOptions(ksp_));
 }
 

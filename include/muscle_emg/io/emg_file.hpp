@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// `emg.h5`: the electrode signals of a run (docs/output-emg.md lists every dataset).
-/// Samples are collected in memory (every rank holds the same small table: electrodes x
-/// 3D solves) and written collectively by `close()` (or the destructor).
+/// The electrodes' positions are written when the file is created; every sample appends one
+/// row to the extendible time series, so a run that stops early keeps what it recorded up
+/// to the last flush() (the app flushes at every output step).
 ///
 ///   /time                      [T]        sample times [ms]
 ///   /phi_e                     [T, E]     phi_e at every electrode [mV]
@@ -16,6 +17,7 @@
 
 #include <mpi.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,26 +25,28 @@
 
 namespace muscle_emg {
 
+class Hdf5File;
+
 class EmgFile {
  public:
-  /// Not collective; nothing is written before close(). `electrodes` must outlive this.
-  EmgFile(std::string path, const Electrodes& electrodes, MPI_Comm comm);
+  /// Collective. Creates the file and writes the electrodes. `electrodes` must outlive this.
+  EmgFile(const std::string& path, const Electrodes& electrodes, MPI_Comm comm);
   ~EmgFile();
   EmgFile(const EmgFile&) = delete;
   EmgFile& operator=(const EmgFile&) = delete;
 
-  /// Not collective: stores one sample row (the values of Electrodes::sample, same on all ranks).
+  /// Collective. Appends one sample (the values of Electrodes::sample, same on all ranks).
   void record(double time, const std::vector<double>& values);
-  std::size_t samples() const { return times_.size(); }
-  /// Collective. Writes the file (once; later calls do nothing).
+  std::size_t samples() const { return samples_; }
+  /// Collective. Flushes the samples so far to disk.
+  void flush();
+  /// Collective. Flushes and closes the file (later calls do nothing).
   void close();
 
  private:
-  std::string path_;
   const Electrodes& electrodes_;
-  MPI_Comm comm_;
-  std::vector<double> times_, values_;
-  bool closed_ = false;
+  std::unique_ptr<Hdf5File> file_;
+  std::size_t samples_ = 0;
 };
 
 }  // namespace muscle_emg

@@ -47,6 +47,13 @@ class Hdf5File {
   void write_pieces(const std::string& path, std::int64_t global_size, std::int64_t offset,
                     const std::vector<double>& piece);
 
+  /// Collective. Appends one row (identical on every rank; rank 0 writes it) to the extendible
+  /// dataset `path` of shape [rows, row_shape...], created chunked with unlimited rows by the
+  /// first call. For time series that grow while a run goes on (the EMG). `row` must hold
+  /// the product of `row_shape` values (at least one).
+  void append_row(const std::string& path, const std::vector<double>& row,
+                  const std::vector<std::int64_t>& row_shape);
+
   /// Collective. A string attribute on the file's root group.
   void write_attribute(const std::string& name, const std::string& value);
   /// Flushes to disk (so a crashed run leaves readable steps).
