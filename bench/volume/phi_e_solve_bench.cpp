@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
                 "phi_e solve, GMRES rtol 1e-8, %d rank(s), sizes up to %d elements across\n", ranks, largest);
     for (const auto& [pc, options] : configurations) {
       PetscPrintf(PETSC_COMM_WORLD, "\n%s %s\n", pc.c_str(),
-                  options.empty() ? "(defaults)" : options.c_str());
+                  options.empty() ? "(muscle-emg defaults; gamg: -pc_gamg_square_graph 0)" : options.c_str());
       PetscPrintf(PETSC_COMM_WORLD, "%9s %8s %9s %8s %10s %10s %12s %10s\n", "3D DOFs", "flow s",
                   "assemble s", "first s", "solve s", "iterations", "us per DOF", "vs first");
       double baseline = 0.0;
