@@ -1,0 +1,429 @@
+#include "muscle_emg/fiber/monodomain_1d.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "muscle_emg/scenario/scenario.hpp"
+#include "muscle_emg/util/error.hpp"
+
+namespace muscle_emg {
+
+void MonodomainParameters::declare(ParameterRegistry& r) {
+  r.real("fiber.conductivity", Dimension::conductivity, 3.828, Range::positive(),
+         "Effective conductivity sigma_eff along the fibers (sigma_i sigma_e / (sigma_i + sigma_e) of 8.93 and 6.7).");
+  r.real("fiber.surface_to_volume", Dimension::surface_to_volume, 500.0, Range::positive(),
+         "Membrane surface to volume ratio Am of the fibers.");
+  r.real("fiber.theta", Dimension::none, 0.5, Range::between(0.5, 1.0),
+         "Theta of the 1D time scheme: 0.5 Crank-Nicolson, 1 implicit Euler.");
+  r.choice("fiber.mass", {"lumped", "consistent"}, "lumped",
+           "1D mass matrix: lumped (an M-matrix, matches the nodewise 0D reaction) or consistent.");
+  r.choice("fiber.solver", {"thomas", "petsc_cg"}, "thomas",
+           "1D solver: batched Thomas (partition method across ranks along z) or PETSc CG (prefix fiber_).");
+  r.real("fiber.petsc_rtol", Dimension::none, 1e-12, Range::positive(), "petsc_cg: relative residual tolerance.");
+  r.string("fiber.petsc_options", std::string(""),
+           "petsc_cg: PETSc options for the 1D KSP, given without the prefix fiber_ (e.g. \"-ksp_monitor\").");
+}
+
+MonodomainParameters MonodomainParameters::from(const ScenarioView& s) {
+  MonodomainParameters p;
+  p.conductivity = s.real("fiber.conductivity");
+  p.surface_to_volume = s.real("fiber.surface_to_volume");
+  p.theta = s.real("fiber.theta");
+  p.mass = s.string("fiber.mass") == "consistent" ? Mass::consistent : Mass::lumped;
+  p.solver = s.string("fiber.solver") == "petsc_cg" ? Solver::petsc_cg : Solver::thomas;
+  p.rtol = s.real("fiber.petsc_rtol");
+  p.petsc_options = s.string("fiber.petsc_options");
+  return p;
+}
+
+Monodomain1D::Monodomain1D(DM dm, const MonodomainParameters& parameters, double capacitance, double dt)
+    : parameters_(parameters),
+      dt_(dt),
+      diffusivity_(parameters.conductivity / (parameters.surface_to_volume * capacitance)) {
+  MUSCLE_EMG_VERIFY(dt > 0 && capacitance > 0, "Monodomain1D needs dt > 0 and Cm > 0");
+  assemble(dm);
+  if (parameters_.solver == MonodomainParameters::Solver::petsc_cg) {
+    setup_petsc(dm);
+  } else {
+    factor_local();
+    if (column_size_ > 1) setup_reduced_system();
+  }
+  a_diag_.clear();
+  a_diag_.shrink_to_fit();
+}
+
+Monodomain1D::~Monodomain1D() {
+  if (column_ != MPI_COMM_NULL) MPI_Comm_free(&column_);
+}
+
+int Monodomain1D::values_per_node() const {
+  int arrays = 4;  // a_off, b_diag, b_off, rhs
+  if (parameters_.solver == MonodomainParameters::Solver::thomas) arrays += 2 + (column_size_ > 1 ? 2 : 0);
+  return arrays;
+}
+
+// ---------------------------------------------------------------- assembly
+
+void Monodomain1D::assemble(DM dm) {
+  MPI_Comm comm = PETSC_COMM_WORLD;
+  MUSCLE_EMG_PETSC(PetscObjectGetComm(reinterpret_cast<PetscObject>(dm), &comm));
+  PetscInt M = 0, N = 0, P = 0, dof = 0, width = 0;
+  MUSCLE_EMG_PETSC(DMDAGetInfo(dm, nullptr, &M, &N, &P, nullptr, nullptr, nullptr, &dof, &width, nullptr,
+                               nullptr, nullptr, nullptr));
+  MUSCLE_EMG_VERIFY(dof == 1 && width >= 1, "Monodomain1D needs a fiber DMDA with dof 1 and stencil width >= 1");
+  MUSCLE_EMG_PETSC(DMDAGetCorners(dm, &box_.xs, &box_.ys, &box_.zs, &box_.nx, &box_.ny, &box_.nz));
+  global_nz_ = P;
+  fibers_ = box_.nx * box_.ny;
+  slices_ = box_.nz;
+
+  // The ranks that hold the same fibers, ordered along them.
+  MPI_Comm_split(comm, static_cast<int>(box_.xs + M * box_.ys), static_cast<int>(box_.zs), &column_);
+  MPI_Comm_rank(column_, &column_rank_);
+  MPI_Comm_size(column_, &column_size_);
+  below_ = column_rank_ > 0 ? column_rank_ - 1 : MPI_PROC_NULL;
+  above_ = column_rank_ < column_size_ - 1 ? column_rank_ + 1 : MPI_PROC_NULL;
+
+  PetscInt gxs = 0, gys = 0, gzs = 0, gnx = 0, gny = 0, gnz = 0;
+  MUSCLE_EMG_PETSC(DMDAGetGhostCorners(dm, &gxs, &gys, &gzs, &gnx, &gny, &gnz));
+  Vec coordinates = nullptr;
+  MUSCLE_EMG_PETSC(DMGetCoordinatesLocal(dm, &coordinates));
+  MUSCLE_EMG_VERIFY(coordinates != nullptr, "Monodomain1D: the fiber DM has no coordinates");
+  VecReadView xyz(coordinates);
+  auto distance = [&](PetscInt i, PetscInt j, PetscInt k) {  // |node (i,j,k+1) - node (i,j,k)| [cm]
+    const PetscInt a = 3 * ((i - gxs) + gnx * ((j - gys) + gny * (k - gzs)));
+    const PetscInt b = a + 3 * gnx * gny;
+    const double d = std::hypot(xyz[b] - xyz[a], xyz[b + 1] - xyz[a + 1], xyz[b + 2] - xyz[a + 2]);
+    MUSCLE_EMG_VERIFY(d > 0, "Monodomain1D: fiber (" + std::to_string(i) + ", " + std::to_string(j) +
+                                 ") has coincident nodes " + std::to_string(k) + " and " + std::to_string(k + 1));
+    return d;
+  };
+
+
+  // Element lengths: up[f + F k] between local nodes k and k+1 (0 past the fiber's end),
+  // below[f] between node zs-1 and zs (0 on the first rank of the column).
+  const PetscInt F = fibers_;
+  std::vector<double> up(static_cast<std::size_t>(F * slices_)), below(static_cast<std::size_t>(F), 0.0);
+  for (PetscInt kl = 0; kl < slices_; ++kl)
+    for (PetscInt j = box_.ys; j < box_.ys + box_.ny; ++j)
+      for (PetscInt i = box_.xs; i < box_.xs + box_.nx; ++i) {
+        const PetscInt f = (i - box_.xs) + box_.nx * (j - box_.ys), k = box_.zs + kl;
+        up[f + F * kl] = k + 1 < global_nz_ ? distance(i, j, k) : 0.0;
+        if (kl == 0 && k > 0) below[f] = distance(i, j, k - 1);
+      }
+
+  const double theta = parameters_.theta, s = dt_ * diffusivity_;
+  const bool consistent = parameters_.mass == MonodomainParameters::Mass::consistent;
+  const std::size_t n_all = static_cast<std::size_t>(F * slices_);
+  a_diag_.assign(n_all, 0.0);
+  a_off_.assign(n_all, 0.0);
+  b_diag_.assign(n_all, 0.0);
+  b_off_.assign(n_all, 0.0);
+  a_off_below_.assign(static_cast<std::size_t>(F), 0.0);
+  b_off_below_.assign(static_cast<std::size_t>(F), 0.0);
+  // Element e of length h: mass h/2 diag(1, 1) (lumped) or h/6 [2 1; 1 2], stiffness 1/h [1 -1; -1 1].
+  auto mass_off = [&](double h) { return consistent && h > 0 ? h / 6.0 : 0.0; };
+  auto stiff_off = [](double h) { return h > 0 ? -1.0 / h : 0.0; };
+  for (PetscInt kl = 0; kl < slices_; ++kl)
+    for (PetscInt f = 0; f < F; ++f) {
+      const std::size_t n = static_cast<std::size_t>(f + F * kl);
+      const double h_lo = kl > 0 ? up[n - F] : below[f], h_hi = up[n];
+      const double md = consistent ? (h_lo + h_hi) / 3.0 : (h_lo + h_hi) / 2.0;
+      const double kd = -stiff_off(h_lo) - stiff_off(h_hi);
+      a_diag_[n] = md + theta * s * kd;
+      b_diag_[n] = md - (1.0 - theta) * s * kd;
+      a_off_[n] = mass_off(h_hi) + theta * s * stiff_off(h_hi);
+      b_off_[n] = mass_off(h_hi) - (1.0 - theta) * s * stiff_off(h_hi);
+      if (kl == 0) {
+        a_off_below_[f] = mass_off(h_lo) + theta * s * stiff_off(h_lo);
+        b_off_below_[f] = mass_off(h_lo) - (1.0 - theta) * s * stiff_off(h_lo);
+      }
+    }
+  rhs_.assign(n_all, 0.0);
+  halo_below_.assign(static_cast<std::size_t>(F), 0.0);
+  halo_above_.assign(static_cast<std::size_t>(F), 0.0);
+  slice_buffer_.assign(static_cast<std::size_t>(2 * F), 0.0);
+}
+
+void Monodomain1D::factor_local() {
+  const PetscInt F = fibers_;
+  inverse_pivot_.assign(a_diag_.size(), 0.0);
+  upper_factor_.assign(a_diag_.size(), 0.0);
+  for (PetscInt kl = 0; kl < slices_; ++kl)
+    for (PetscInt f = 0; f < F; ++f) {
+      const PetscInt n = f + F * kl;
+      const double pivot = kl == 0 ? a_diag_[n] : a_diag_[n] - a_off_[n - F] * upper_factor_[n - F];
+      MUSCLE_EMG_VERIFY(pivot > 0, "Monodomain1D: the 1D system is not positive definite");
+      inverse_pivot_[n] = 1.0 / pivot;
+      upper_factor_[n] = kl + 1 < slices_ ? a_off_[n] / pivot : 0.0;
+    }
+}
+
+// ---------------------------------------------------------------- the step
+
+void Monodomain1D::step(Vec vm) {
+  PetscScalar* v = nullptr;
+  MUSCLE_EMG_PETSC(VecGetArray(vm, &v));
+  step(v);
+  MUSCLE_EMG_PETSC(VecRestoreArray(vm, &v));
+}
+
+void Monodomain1D::step(double* vm) {
+  if (column_size_ > 1 && (parameters_.theta < 1.0 || parameters_.mass == MonodomainParameters::Mass::consistent))
+    exchange_halo(vm);
+  if (parameters_.solver == MonodomainParameters::Solver::petsc_cg) {
+    petsc_solve(vm);
+    return;
+  }
+  apply_rhs(vm, vm);
+  thomas_solve(vm);
+  if (column_size_ > 1) correct_with_reduced_system(vm);
+}
+
+void Monodomain1D::exchange_halo(const double* vm) {
+  const int count = static_cast<int>(fibers_);
+  const double* first = vm;
+  const double* last = vm + fibers_ * (slices_ - 1);
+  MPI_Sendrecv(first, count, MPI_DOUBLE, below_, 11, halo_above_.data(), count, MPI_DOUBLE, above_, 11, column_,
+               MPI_STATUS_IGNORE);
+  MPI_Sendrecv(last, count, MPI_DOUBLE, above_, 12, halo_below_.data(), count, MPI_DOUBLE, below_, 12, column_,
+               MPI_STATUS_IGNORE);
+}
+
+// rhs = B vm. `rhs` may alias `vm`: slice k is overwritten only after slice k+1 has used it,
+// so the previous slice's old values are kept in a rolling buffer.
+void Monodomain1D::apply_rhs(const double* vm, double* rhs) {
+  const PetscInt F = fibers_, Z = slices_;
+  double* previous = slice_buffer_.data();
+  double* current = previous + F;
+  const double* b_diag = b_diag_.data();
+  const double* b_off = b_off_.data();
+#pragma omp simd
+  for (PetscInt f = 0; f < F; ++f) previous[f] = halo_below_[f];
+  for (PetscInt kl = 0; kl < Z; ++kl) {
+    const double* next = kl + 1 < Z ? vm + F * (kl + 1) : halo_above_.data();
+    const double* off_lo = kl > 0 ? b_off + F * (kl - 1) : b_off_below_.data();
+    const PetscInt o = F * kl;
+#pragma omp simd
+    for (PetscInt f = 0; f < F; ++f) {
+      const double v = vm[o + f];
+      current[f] = v;
+      rhs[o + f] = b_diag[o + f] * v + b_off[o + f] * next[f] + off_lo[f] * previous[f];
+    }
+    std::swap(previous, current);
+  }
+}
+
+void Monodomain1D::thomas_solve(double* x) const {
+  const PetscInt F = fibers_, Z = slices_;
+  const double* inv = inverse_pivot_.data();
+  const double* upper = upper_factor_.data();
+  const double* off = a_off_.data();
+#pragma omp simd
+  for (PetscInt f = 0; f < F; ++f) x[f] *= inv[f];
+  for (PetscInt kl = 1; kl < Z; ++kl) {
+    const PetscInt o = F * kl;
+#pragma omp simd
+    for (PetscInt f = 0; f < F; ++f) x[o + f] = (x[o + f] - off[o - F + f] * x[o - F + f]) * inv[o + f];
+  }
+  for (PetscInt kl = Z - 2; kl >= 0; --kl) {
+    const PetscInt o = F * kl;
+#pragma omp simd
+    for (PetscInt f = 0; f < F; ++f) x[o + f] -= upper[o + f] * x[o + F + f];
+  }
+}
+
+// ---------------------------------------------------------------- partition method (pz > 1)
+//
+// Rank r of a column holds segment r of each fiber; its equations read
+//   A_r x_r = rhs_r - x_L a_below e_1 - x_R a_last e_n,
+// x_L = last value of segment r-1, x_R = first value of segment r+1. With y = A_r^-1 rhs_r,
+// u = A_r^-1 a_below e_1, w = A_r^-1 a_last e_n: x_r = y - x_L u - x_R w. Its first and last
+// entries give 2 equations per segment in the 2 pz end values (one when the segment is a
+// single node), a small banded system per fiber, factored once and solved by every rank of
+// the column from the gathered y end values.
+
+void Monodomain1D::setup_reduced_system() {
+  const PetscInt F = fibers_, Z = slices_;
+  const std::size_t n_all = static_cast<std::size_t>(F * Z);
+  response_below_.assign(n_all, 0.0);
+  response_above_.assign(n_all, 0.0);
+  for (PetscInt f = 0; f < F; ++f) {
+    response_below_[f] = a_off_below_[f];
+    response_above_[f + F * (Z - 1)] = a_off_[f + F * (Z - 1)];
+  }
+  thomas_solve(response_below_.data());
+  thomas_solve(response_above_.data());
+
+  // Per rank of the column: its segment length and the end entries of u and w per fiber.
+  const int P = column_size_;
+  std::vector<int> lengths(P);
+  const int my_length = static_cast<int>(Z);
+  MPI_Allgather(&my_length, 1, MPI_INT, lengths.data(), 1, MPI_INT, column_);
+  std::vector<double> ends(static_cast<std::size_t>(4 * F)), all_ends(static_cast<std::size_t>(4 * F * P));
+  for (PetscInt f = 0; f < F; ++f) {
+    ends[f] = response_below_[f];
+    ends[F + f] = response_below_[f + F * (Z - 1)];
+    ends[2 * F + f] = response_above_[f];
+    ends[3 * F + f] = response_above_[f + F * (Z - 1)];
+  }
+  MPI_Allgather(ends.data(), static_cast<int>(4 * F), MPI_DOUBLE, all_ends.data(), static_cast<int>(4 * F),
+                MPI_DOUBLE, column_);
+
+  reduced_first_.assign(P, 0);
+  reduced_last_.assign(P, 0);
+  int R = 0;
+  for (int r = 0; r < P; ++r) {
+    reduced_first_[r] = R++;
+    reduced_last_[r] = lengths[r] > 1 ? R++ : reduced_first_[r];
+  }
+  reduced_size_ = R;
+  reduced_lu_.assign(static_cast<std::size_t>(F * R * R), 0.0);
+  reduced_pivots_.assign(static_cast<std::size_t>(F * R), 0);
+  for (PetscInt f = 0; f < F; ++f) {
+    double* a = reduced_lu_.data() + f * R * R;
+    for (int r = 0; r < P; ++r) {
+      const double* e = all_ends.data() + 4 * F * r;
+      const double u1 = e[f], un = e[F + f], w1 = e[2 * F + f], wn = e[3 * F + f];
+      const int rows[2] = {reduced_first_[r], reduced_last_[r]};
+      const double u[2] = {u1, un}, w[2] = {w1, wn};
+      for (int end = 0; end < (lengths[r] > 1 ? 2 : 1); ++end) {
+        double* row = a + rows[end] * R;
+        row[rows[end]] += 1.0;
+        if (r > 0) row[reduced_last_[r - 1]] += u[end];
+        if (r + 1 < P) row[reduced_first_[r + 1]] += w[end];
+      }
+    }
+    // Dense LU with partial pivoting (R = 2 pz at most: small).
+    int* piv = reduced_pivots_.data() + f * R;
+    for (int c = 0; c < R; ++c) {
+      int p = c;
+      for (int r = c + 1; r < R; ++r)
+        if (std::abs(a[r * R + c]) > std::abs(a[p * R + c])) p = r;
+      piv[c] = p;
+      if (p != c)
+        for (int k = 0; k < R; ++k) std::swap(a[c * R + k], a[p * R + k]);
+      MUSCLE_EMG_VERIFY(a[c * R + c] != 0.0, "Monodomain1D: singular reduced system");
+      for (int r = c + 1; r < R; ++r) {
+        const double l = a[r * R + c] / a[c * R + c];
+        a[r * R + c] = l;
+        for (int k = c + 1; k < R; ++k) a[r * R + k] -= l * a[c * R + k];
+      }
+    }
+  }
+  end_values_.assign(static_cast<std::size_t>(2 * F), 0.0);
+  gathered_ends_.assign(static_cast<std::size_t>(2 * F * P), 0.0);
+}
+
+void Monodomain1D::correct_with_reduced_system(double* x) {
+  const PetscInt F = fibers_, Z = slices_;
+  const int P = column_size_, R = reduced_size_, me = column_rank_;
+  for (PetscInt f = 0; f < F; ++f) {
+    end_values_[f] = x[f];
+    end_values_[F + f] = x[f + F * (Z - 1)];
+  }
+  MPI_Allgather(end_values_.data(), static_cast<int>(2 * F), MPI_DOUBLE, gathered_ends_.data(),
+                static_cast<int>(2 * F), MPI_DOUBLE, column_);
+  std::vector<double>& left = halo_below_;  // reused: x_L, x_R per fiber
+  std::vector<double>& right = halo_above_;
+  std::vector<double> z(static_cast<std::size_t>(R));
+  for (PetscInt f = 0; f < F; ++f) {
+    for (int r = 0; r < P; ++r) {
+      const double* y = gathered_ends_.data() + 2 * F * r;
+      z[reduced_first_[r]] = y[f];
+      z[reduced_last_[r]] = y[F + f];
+    }
+    const double* a = reduced_lu_.data() + f * R * R;
+    const int* piv = reduced_pivots_.data() + f * R;
+    for (int c = 0; c < R; ++c) {
+      std::swap(z[c], z[piv[c]]);
+      for (int r = c + 1; r < R; ++r) z[r] -= a[r * R + c] * z[c];
+    }
+    for (int c = R - 1; c >= 0; --c) {
+      for (int k = c + 1; k < R; ++k) z[c] -= a[c * R + k] * z[k];
+      z[c] /= a[c * R + c];
+    }
+    left[f] = me > 0 ? z[reduced_last_[me - 1]] : 0.0;
+    right[f] = me + 1 < P ? z[reduced_first_[me + 1]] : 0.0;
+  }
+  const double* u = response_below_.data();
+  const double* w = response_above_.data();
+  for (PetscInt kl = 0; kl < Z; ++kl) {
+    const PetscInt o = F * kl;
+#pragma omp simd
+    for (PetscInt f = 0; f < F; ++f) x[o + f] -= left[f] * u[o + f] + right[f] * w[o + f];
+  }
+}
+
+// ---------------------------------------------------------------- PETSc CG
+
+void Monodomain1D::setup_petsc(DM dm) {
+  MPI_Comm comm = PETSC_COMM_WORLD;
+  MUSCLE_EMG_PETSC(PetscObjectGetComm(reinterpret_cast<PetscObject>(dm), &comm));
+  const PetscInt n = fibers_ * slices_;
+  MUSCLE_EMG_PETSC(MatCreateAIJ(comm, n, n, PETSC_DETERMINE, PETSC_DETERMINE, 3, nullptr, 1, nullptr, matrix_.out()));
+  ISLocalToGlobalMapping map = nullptr;
+  MUSCLE_EMG_PETSC(DMGetLocalToGlobalMapping(dm, &map));
+  MUSCLE_EMG_PETSC(MatSetLocalToGlobalMapping(matrix_, map, map));
+  PetscInt gxs = 0, gys = 0, gzs = 0, gnx = 0, gny = 0, gnz = 0;
+  MUSCLE_EMG_PETSC(DMDAGetGhostCorners(dm, &gxs, &gys, &gzs, &gnx, &gny, &gnz));
+  const PetscInt F = fibers_;
+  for (PetscInt kl = 0; kl < slices_; ++kl)
+    for (PetscInt j = box_.ys; j < box_.ys + box_.ny; ++j)
+      for (PetscInt i = box_.xs; i < box_.xs + box_.nx; ++i) {
+        const PetscInt f = (i - box_.xs) + box_.nx * (j - box_.ys), nl = f + F * kl, k = box_.zs + kl;
+        const PetscInt row = (i - gxs) + gnx * ((j - gys) + gny * (k - gzs));
+        PetscInt cols[3] = {row, 0, 0};
+        PetscScalar vals[3] = {a_diag_[nl], 0, 0};
+        PetscInt count = 1;
+        if (k > 0) {
+          cols[count] = row - gnx * gny;
+          vals[count++] = kl > 0 ? a_off_[nl - F] : a_off_below_[f];
+        }
+        if (k + 1 < global_nz_) {
+          cols[count] = row + gnx * gny;
+          vals[count++] = a_off_[nl];
+        }
+        MUSCLE_EMG_PETSC(MatSetValuesLocal(matrix_, 1, &row, count, cols, vals, INSERT_VALUES));
+      }
+  MUSCLE_EMG_PETSC(MatAssemblyBegin(matrix_, MAT_FINAL_ASSEMBLY));
+  MUSCLE_EMG_PETSC(MatAssemblyEnd(matrix_, MAT_FINAL_ASSEMBLY));
+  MUSCLE_EMG_PETSC(MatSetOption(matrix_, MAT_SPD, PETSC_TRUE));
+
+  if (!parameters_.petsc_options.empty()) {
+    MUSCLE_EMG_PETSC(PetscOptionsPrefixPush(nullptr, "fiber_"));
+    MUSCLE_EMG_PETSC(PetscOptionsInsertString(nullptr, parameters_.petsc_options.c_str()));
+    MUSCLE_EMG_PETSC(PetscOptionsPrefixPop(nullptr));
+  }
+  MUSCLE_EMG_PETSC(KSPCreate(comm, ksp_.out()));
+  MUSCLE_EMG_PETSC(KSPSetOperators(ksp_, matrix_, matrix_));
+  MUSCLE_EMG_PETSC(KSPSetType(ksp_, KSPCG));
+  PC pc = nullptr;
+  MUSCLE_EMG_PETSC(KSPGetPC(ksp_, &pc));
+  MUSCLE_EMG_PETSC(PCSetType(pc, PCBJACOBI));  // each block: ILU(0), exact for a tridiagonal block
+  MUSCLE_EMG_PETSC(KSPSetTolerances(ksp_, parameters_.rtol, PETSC_DEFAULT, PETSC_DEFAULT, 1000));
+  MUSCLE_EMG_PETSC(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
+  MUSCLE_EMG_PETSC(KSPSetOptionsPrefix(ksp_, "fiber_"));
+  MUSCLE_EMG_PETSC(KSPSetFromOptions(ksp_));
+  MUSCLE_EMG_PETSC(KSPSetUp(ksp_));
+  MUSCLE_EMG_PETSC(VecCreateMPIWithArray(comm, 1, n, PETSC_DETERMINE, nullptr, x_.out()));
+  MUSCLE_EMG_PETSC(VecCreateMPIWithArray(comm, 1, n, PETSC_DETERMINE, nullptr, b_.out()));
+}
+
+void Monodomain1D::petsc_solve(double* vm) {
+  apply_rhs(vm, rhs_.data());
+  MUSCLE_EMG_PETSC(VecPlaceArray(x_, vm));
+  MUSCLE_EMG_PETSC(VecPlaceArray(b_, rhs_.data()));  // placing marks the Vecs changed
+  MUSCLE_EMG_PETSC(KSPSolve(ksp_, b_, x_));
+  MUSCLE_EMG_PETSC(VecResetArray(b_));
+  MUSCLE_EMG_PETSC(VecResetArray(x_));
+  KSPConvergedReason reason;
+  MUSCLE_EMG_PETSC(KSPGetConvergedReason(ksp_, &reason));
+  MUSCLE_EMG_PETSC(KSPGetIterationNumber(ksp_, &last_iterations_));
+  if (reason < 0) {
+    throw RuntimeError("fiber 1D solve (petsc_cg, prefix fiber_) diverged: " + std::string(KSPConvergedReasons[reason]) +
+                       " after " + std::to_string(last_iterations_) +
+                       " iterations (hint: check -fiber_ksp_* options or use fiber.solver: thomas)");
+  }
+}
+
+}  // namespace muscle_emg

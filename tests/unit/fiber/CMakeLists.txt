@@ -1,0 +1,1 @@
+muscle_emg_unit_test(test_monodomain_1d test_monodomain_1d.cpp)
