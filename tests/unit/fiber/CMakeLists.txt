@@ -1,1 +1,2 @@
 muscle_emg_unit_test(test_monodomain_1d test_monodomain_1d.cpp)
+muscle_emg_unit_test(test_operator_splitting test_operator_splitting.cpp)

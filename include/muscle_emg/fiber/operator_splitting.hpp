@@ -1,0 +1,111 @@
+#pragma once
+/// @file
+/// The fiber solve: Hodgkin-Huxley 0D cells on every fiber node coupled by the 1D monodomain
+/// diffusion along each fiber, by operator splitting of
+///
+///   dVm/dt = (sigma_eff d2Vm/dx2 - Am I_ion) / (Am Cm)
+///
+/// into the reaction (0D, Heun steps of dt_0D, with the stimuli) and the diffusion (1D, theta
+/// steps of dt_1D, Monodomain1D):
+/// - Strang (default, 2nd order): 0D over dt/2, 1D over dt, 0D over dt/2;
+/// - Godunov (1st order): 0D over dt, 1D over dt;
+/// with dt = dt_splitting. Each part sub-cycles with its own step; the step combination must
+/// divide exactly (Strang: dt/2 = n0 dt_0D, dt = n1 dt_1D; Godunov: dt = n0 dt_0D = n1 dt_1D),
+/// otherwise the scenario is rejected (a located InputError). Paper: 1.5 us, 1 us, 3 us.
+///
+/// Blow-up: after every splitting step each rank checks its nodes for NaN or |Vm| > 1000 mV and
+/// remembers the first; every `blowup_check_steps` steps (and at the end of advance_to) the
+/// ranks agree, and all throw the same RuntimeError naming the time, fiber (i, j), node and a hint.
+///
+/// States are four global Vecs of the fiber DM (struct of arrays): Vm [mV], m, h, n [1].
+
+#include <petscdm.h>
+
+#include <array>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
+#include "muscle_emg/fiber/monodomain_1d.hpp"
+#include "muscle_emg/fiber/stimulation.hpp"
+#include "muscle_emg/util/petsc.hpp"
+#include "muscle_emg/util/phase_timer.hpp"
+
+namespace muscle_emg {
+
+class ParameterRegistry;
+class ScenarioView;
+
+struct SplittingParameters {
+  enum class Scheme { strang, godunov };
+  Scheme scheme = Scheme::strang;
+  double dt_0d = 0.0015;        ///< Heun step [ms]
+  double dt_1d = 0.001;         ///< theta-scheme step [ms]
+  double dt_splitting = 0.003;  ///< splitting step [ms]
+  int blowup_check_steps = 10;  ///< splitting steps between collective blow-up checks
+
+  /// Sub-steps per splitting step: {0D steps per reaction part, 1D steps per diffusion part}.
+  /// Throws RuntimeError when they are not integers (from() has checked scenario input).
+  std::array<long, 2> substeps() const;
+
+  static void declare(ParameterRegistry& registry);
+  /// Throws a located InputError for step combinations that do not divide exactly.
+  static SplittingParameters from(const ScenarioView& scenario);
+};
+
+/// The number of times `step` fits in `span` when that is an integer (relative tolerance
+/// 1e-9), else -1.
+long integer_ratio(double span, double step);
+
+class OperatorSplitting {
+ public:
+  /// Collective. `fiber_dm` (see Monodomain1D) and `stimulation` must outlive this object. All
+  /// nodes start at the cell's rest state, time 0. `timer` (may be nullptr) receives the phases
+  /// "0D" and "1D".
+  OperatorSplitting(DM fiber_dm, const HodgkinHuxleyParameters& cell, const MonodomainParameters& diffusion,
+                    const SplittingParameters& splitting, Stimulation& stimulation, PhaseTimer* timer = nullptr);
+
+  /// Collective. One splitting step from time() to time() + dt_splitting.
+  void step();
+  /// Collective. Steps until time() reaches `t` [ms] (rounded to whole steps), then checks for a
+  /// blow-up. Throws RuntimeError on a blow-up.
+  void advance_to(double t);
+  /// Collective. Throws RuntimeError when any rank has seen a blow-up.
+  void check_blowup();
+
+  double time() const { return static_cast<double>(steps_) * splitting_.dt_splitting; }  ///< [ms]
+  long steps() const { return steps_; }
+  /// The states as global Vecs of the fiber DM: 0 Vm [mV], 1 m, 2 h, 3 n.
+  Vec state(int index) const { return states_[static_cast<std::size_t>(index)]; }
+  Vec vm() const { return states_[0]; }
+  const HodgkinHuxley1952& cell() const { return cell_; }
+  const Monodomain1D& diffusion() const { return diffusion_; }
+  const SplittingParameters& parameters() const { return splitting_; }
+  /// Bytes this rank keeps per fiber node for states and the 1D solver.
+  double bytes_per_node() const;
+
+ private:
+  void react(double t0, long substeps);
+  void diffuse(double t0);
+  void detect_blowup_locally();
+  [[noreturn]] void throw_blowup(int owner);
+
+  DM dm_;
+  HodgkinHuxley1952 cell_;
+  SplittingParameters splitting_;
+  Monodomain1D diffusion_;
+  Stimulation& stimulation_;
+  PhaseTimer* timer_;
+  std::array<long, 2> substeps_;
+  std::array<PetscVec, 4> states_;
+  std::vector<double> stimulus_current_;
+  PetscInt nodes_ = 0;
+  long steps_ = 0;
+  // First local blow-up: time [ms], local node, Vm there.
+  double blowup_time_ = std::numeric_limits<double>::infinity();
+  PetscInt blowup_node_ = -1;
+  double blowup_value_ = 0.0;
+};
+
+}  // namespace muscle_emg

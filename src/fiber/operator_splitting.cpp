@@ -1,0 +1,213 @@
+#include "muscle_emg/fiber/operator_splitting.hpp"
+
+#include <petscdmda.h>
+
+#include <cmath>
+#include <optional>
+#include <fmt/format.h>
+
+#include "muscle_emg/scenario/scenario.hpp"
+#include "muscle_emg/util/error.hpp"
+
+namespace muscle_emg {
+
+namespace {
+
+constexpr double blowup_limit = 1000.0;  // [mV]
+
+std::string micro(double ms) { return fmt::format("{:g} us", ms * 1000.0); }
+
+}  // namespace
+
+long integer_ratio(double span, double step) {
+  const double r = span / step;
+  const double n = std::round(r);
+  return n >= 1 && std::abs(r - n) <= 1e-9 * n ? static_cast<long>(n) : -1;
+}
+
+void SplittingParameters::declare(ParameterRegistry& r) {
+  r.choice("fiber.splitting", {"strang", "godunov"}, "strang",
+           "Operator splitting of 0D and 1D: strang (0D dt/2, 1D dt, 0D dt/2; 2nd order) or godunov (1st order).");
+  r.real("fiber.dt_0d", Dimension::time, 0.0015, Range::positive(), "Heun step of the 0D cells (paper: 1.5 us).");
+  r.real("fiber.dt_1d", Dimension::time, 0.001, Range::positive(), "Step of the 1D diffusion (paper: 1 us).");
+  r.real("fiber.dt_splitting", Dimension::time, 0.003, Range::positive(),
+         "Splitting step; the 0D and 1D steps must divide its parts exactly (paper: 3 us).");
+  r.integer("fiber.blowup_check_steps", 10, Range::at_least(1),
+            "Splitting steps between the collective checks for NaN or |Vm| > 1000 mV.");
+}
+
+SplittingParameters SplittingParameters::from(const ScenarioView& s) {
+  SplittingParameters p;
+  p.scheme = s.string("fiber.splitting") == "godunov" ? Scheme::godunov : Scheme::strang;
+  p.dt_0d = s.real("fiber.dt_0d");
+  p.dt_1d = s.real("fiber.dt_1d");
+  p.dt_splitting = s.real("fiber.dt_splitting");
+  p.blowup_check_steps = static_cast<int>(s.integer("fiber.blowup_check_steps"));
+  const bool strang = p.scheme == Scheme::strang;
+  const double reaction = strang ? p.dt_splitting / 2 : p.dt_splitting;
+  const char* part = strang ? "half the splitting step" : "the splitting step";
+  if (integer_ratio(reaction, p.dt_0d) < 0) {
+    s.fail("fiber.dt_0d",
+           fmt::format("{} does not divide {} ({} = {}, {} splitting)", micro(p.dt_0d), part,
+                       strang ? "dt_splitting/2" : "dt_splitting", micro(reaction), strang ? "Strang" : "Godunov"),
+           fmt::format("a 0D step that fits a whole number of times into {}, e.g. {}", micro(reaction),
+                       micro(reaction / std::max(1.0, std::ceil(reaction / p.dt_0d)))));
+  }
+  if (integer_ratio(p.dt_splitting, p.dt_1d) < 0) {
+    s.fail("fiber.dt_1d",
+           fmt::format("{} does not divide the splitting step fiber.dt_splitting = {}", micro(p.dt_1d),
+                       micro(p.dt_splitting)),
+           fmt::format("a 1D step that fits a whole number of times into {}, e.g. {}", micro(p.dt_splitting),
+                       micro(p.dt_splitting / std::max(1.0, std::ceil(p.dt_splitting / p.dt_1d)))));
+  }
+  return p;
+}
+
+std::array<long, 2> SplittingParameters::substeps() const {
+  const double reaction = scheme == Scheme::strang ? dt_splitting / 2 : dt_splitting;
+  const long n0 = integer_ratio(reaction, dt_0d), n1 = integer_ratio(dt_splitting, dt_1d);
+  MUSCLE_EMG_VERIFY(n0 > 0 && n1 > 0, fmt::format("fiber steps do not divide: dt_0d {} ms, dt_1d {} ms, dt_splitting {} ms",
+                                                  dt_0d, dt_1d, dt_splitting));
+  return {n0, n1};
+}
+
+OperatorSplitting::OperatorSplitting(DM fiber_dm, const HodgkinHuxleyParameters& cell,
+                                     const MonodomainParameters& diffusion, const SplittingParameters& splitting,
+                                     Stimulation& stimulation, PhaseTimer* timer)
+    : dm_(fiber_dm),
+      cell_(cell),
+      splitting_(splitting),
+      diffusion_(fiber_dm, diffusion, cell.capacitance, splitting.dt_1d),
+      stimulation_(stimulation),
+      timer_(timer),
+      substeps_(splitting.substeps()) {
+  const std::array<double, 4> rest = cell_.rest_state();
+  for (std::size_t s = 0; s < 4; ++s) {
+    MUSCLE_EMG_PETSC(DMCreateGlobalVector(fiber_dm, states_[s].out()));
+    MUSCLE_EMG_PETSC(VecSet(states_[s], rest[s]));
+  }
+  MUSCLE_EMG_PETSC(VecGetLocalSize(states_[0], &nodes_));
+  stimulus_current_.assign(static_cast<std::size_t>(nodes_), 0.0);
+}
+
+double OperatorSplitting::bytes_per_node() const {
+  return 8.0 * (4 + 1 + diffusion_.values_per_node());  // states, stimulus current, 1D arrays
+}
+
+void OperatorSplitting::step() {
+  const double t = time(), dt = splitting_.dt_splitting;
+  if (splitting_.scheme == SplittingParameters::Scheme::strang) {
+    react(t, substeps_[0]);
+    diffuse(t);
+    react(t + dt / 2, substeps_[0]);
+  } else {
+    react(t, substeps_[0]);
+    diffuse(t);
+  }
+  ++steps_;
+  detect_blowup_locally();
+  if (steps_ % splitting_.blowup_check_steps == 0) check_blowup();
+}
+
+void OperatorSplitting::advance_to(double t) {
+  const auto target = static_cast<long>(std::llround(t / splitting_.dt_splitting));
+  while (steps_ < target) step();
+  check_blowup();
+}
+
+void OperatorSplitting::react(double t0, long substeps) {
+  std::optional<PhaseTimer::Scope> scope;
+  if (timer_) scope.emplace(*timer_, "0D");
+  const double dt = splitting_.dt_0d;
+  VecWriteView vm(states_[0]), m(states_[1]), h(states_[2]), n(states_[3]);
+  for (long s = 0; s < substeps; ++s) {
+    const double ta = t0 + static_cast<double>(s) * dt, tb = ta + dt;
+    const bool current = stimulation_.current(ta, tb, stimulus_current_.data());
+    cell_.heun_step(dt, static_cast<std::size_t>(nodes_), vm.data(), m.data(), h.data(), n.data(),
+                    current ? stimulus_current_.data() : nullptr);
+    stimulation_.clamp(ta, tb, vm.data());
+  }
+}
+
+void OperatorSplitting::diffuse(double t0) {
+  std::optional<PhaseTimer::Scope> scope;
+  if (timer_) scope.emplace(*timer_, "1D");
+  const double dt = splitting_.dt_1d;
+  PetscScalar* vm = nullptr;
+  MUSCLE_EMG_PETSC(VecGetArray(states_[0], &vm));
+  try {
+    for (long s = 0; s < substeps_[1]; ++s) {
+      diffusion_.step(vm);
+      const double ta = t0 + static_cast<double>(s) * dt;
+      stimulation_.clamp(ta, ta + dt, vm);
+    }
+  } catch (const RuntimeError&) {
+    // A collective solver failure (petsc_cg sees NaN on every rank): report the blow-up's place.
+    MUSCLE_EMG_PETSC(VecRestoreArray(states_[0], &vm));
+    detect_blowup_locally();
+    check_blowup();
+    throw;
+  }
+  MUSCLE_EMG_PETSC(VecRestoreArray(states_[0], &vm));
+}
+
+void OperatorSplitting::detect_blowup_locally() {
+  if (blowup_node_ >= 0) return;
+  VecReadView vm(states_[0]);
+  const double* v = vm.data();
+  bool bad = false;
+  for (PetscInt k = 0; k < nodes_; ++k) bad |= !(std::abs(v[k]) <= blowup_limit);
+  if (!bad) return;
+  for (PetscInt k = 0; k < nodes_; ++k)
+    if (!(std::abs(v[k]) <= blowup_limit)) {
+      blowup_node_ = k;
+      blowup_value_ = v[k];
+      blowup_time_ = time();
+      return;
+    }
+}
+
+void OperatorSplitting::check_blowup() {
+  MPI_Comm comm = PETSC_COMM_WORLD;
+  MUSCLE_EMG_PETSC(PetscObjectGetComm(reinterpret_cast<PetscObject>(dm_), &comm));
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  struct {
+    double time;
+    int rank;
+  } local{blowup_time_, rank}, first{};
+  MPI_Allreduce(&local, &first, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm);
+  if (std::isfinite(first.time)) throw_blowup(first.rank);
+}
+
+void OperatorSplitting::throw_blowup(int owner) {
+  MPI_Comm comm = PETSC_COMM_WORLD;
+  MUSCLE_EMG_PETSC(PetscObjectGetComm(reinterpret_cast<PetscObject>(dm_), &comm));
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  // {time, value, i, j, k, x, y, z} from the rank that saw it first.
+  std::array<double, 8> where{};
+  if (rank == owner) {
+    PetscInt xs, ys, zs, nx, ny, nz;
+    MUSCLE_EMG_PETSC(DMDAGetCorners(dm_, &xs, &ys, &zs, &nx, &ny, &nz));
+    const PetscInt n = blowup_node_;
+    Vec coordinates = nullptr;
+    MUSCLE_EMG_PETSC(DMGetCoordinates(dm_, &coordinates));
+    VecReadView c(coordinates);
+    where = {blowup_time_, blowup_value_, static_cast<double>(xs + n % nx), static_cast<double>(ys + (n / nx) % ny),
+             static_cast<double>(zs + n / (nx * ny)), c[3 * n], c[3 * n + 1], c[3 * n + 2]};
+  }
+  MPI_Bcast(where.data(), 8, MPI_DOUBLE, owner, comm);
+  PetscInt nodes_along = 0;
+  MUSCLE_EMG_PETSC(DMDAGetInfo(dm_, nullptr, nullptr, nullptr, &nodes_along, nullptr, nullptr, nullptr, nullptr,
+                               nullptr, nullptr, nullptr, nullptr, nullptr));
+  throw RuntimeError(fmt::format(
+      "fiber blow-up at t = {:.6g} ms: Vm = {:g} mV (NaN or |Vm| > {:g} mV) at fiber (i, j) = ({:.0f}, {:.0f}), "
+      "node k = {:.0f} of 0..{} (x, y, z = {:.4g}, {:.4g}, {:.4g} cm). Hint: the time steps are too large for "
+      "this stimulus and mesh; reduce fiber.dt_0d (Heun is explicit) and fiber.dt_splitting, or use fiber.theta: 1 "
+      "(currently dt_0d {}, dt_1d {}, dt_splitting {})",
+      where[0], where[1], blowup_limit, where[2], where[3], where[4], nodes_along - 1, where[5], where[6], where[7],
+      micro(splitting_.dt_0d), micro(splitting_.dt_1d), micro(splitting_.dt_splitting)));
+}
+
+}  // namespace muscle_emg

@@ -1,0 +1,1 @@
+muscle_emg_mpi_test(test_fiber_parallel test_fiber_parallel.cpp)
