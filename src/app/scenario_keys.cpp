@@ -12,6 +12,10 @@ const ParameterRegistry& scenario_registry() {
     RunParameters::declare(r);
     MeshParameters::declare(r);
     HodgkinHuxleyParameters::declare(r);
+    MonodomainParameters::declare(r);
+    SplittingParameters::declare(r);
+    StimuliParameters::declare(r);
+    ProbeParameters::declare(r);
     return r;
   }();
   return registry;

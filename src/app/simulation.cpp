@@ -28,6 +28,7 @@ void RunParameters::declare(ParameterRegistry& r) {
   r.string("output.directory", std::string("output"), "Output directory (the command line's --output wins).");
   r.boolean("output.fibers", true, "Write fibers.h5/.xdmf (node fields on every fiber).");
   r.boolean("output.volume", true, "Write volume.h5/.xdmf (node fields on the 3D mesh).");
+  r.boolean("output.gates", false, "Write the gating states m, h, n into fibers.h5 beside Vm.");
 }
 
 RunParameters RunParameters::from(const ScenarioView& s) {
@@ -37,7 +38,18 @@ RunParameters RunParameters::from(const ScenarioView& s) {
   p.directory = s.string("output.directory");
   p.write_fibers = s.boolean("output.fibers");
   p.write_volume = s.boolean("output.volume");
+  p.write_gates = s.boolean("output.gates");
   if (p.directory.empty()) s.fail("output.directory", "empty directory name", "a path");
+  return p;
+}
+
+FiberModelParameters FiberModelParameters::from(const ScenarioView& s, const MeshParameters& mesh) {
+  FiberModelParameters p;
+  p.cell = HodgkinHuxleyParameters::from(s);
+  p.diffusion = MonodomainParameters::from(s);
+  p.splitting = SplittingParameters::from(s);
+  p.stimuli = StimuliParameters::from(s, mesh.fibers_x, mesh.fibers_y);
+  p.probes = ProbeParameters::from(s, mesh.fibers_x, mesh.fibers_y);
   return p;
 }
 
@@ -84,7 +96,8 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
       command_line_(command_line),
       scenario_(Scenario::from_file(command_line.scenario_file, command_line.overrides, scenario_registry())),
       mesh_parameters_(MeshParameters::from(scenario_)),
-      run_parameters_(RunParameters::from(scenario_)) {
+      run_parameters_(RunParameters::from(scenario_)),
+      fiber_parameters_(FiberModelParameters::from(scenario_, mesh_parameters_)) {
   MPI_Comm_size(comm, &ranks_);
   if (!command_line.output_dir.empty()) run_parameters_.directory = command_line.output_dir;
   int planned_ranks = ranks_;
@@ -153,8 +166,20 @@ void Simulation::run() {
     log.info("decomposition " + mesh->decomposition().text());
   }
 
-  // Until the physics lands, an analytic pattern exercises the writers: a pulse leaving the
-  // fibers' middle towards both ends at 4 m/s, Vm = -75 + 100 exp(-((|z - L/2| - v t)/w)^2).
+  // The fibers: stimuli scheduled on each rank's own nodes, all nodes at rest at t = 0.
+  std::unique_ptr<Stimulation> stimulation;
+  std::unique_ptr<OperatorSplitting> fibers;
+  {
+    auto scope = timer.scope("init");
+    stimulation = std::make_unique<Stimulation>(mesh->fiber_box());
+    stimulation->schedule(fiber_parameters_.stimuli, mesh->sizes().fiber_nodes);
+    fibers = std::make_unique<OperatorSplitting>(mesh->fiber_dm(), fiber_parameters_.cell, fiber_parameters_.diffusion,
+                                                 fiber_parameters_.splitting, *stimulation, &timer);
+  }
+  FiberProbes probes(fiber_parameters_.probes, mesh->fiber_dm());
+
+  // Until the 3D solve lands, an analytic pattern exercises the volume writer: a pulse leaving
+  // the middle towards both ends at 4 m/s, Vm = -75 + 100 exp(-((|z - L/2| - v t)/w)^2).
   const double L = mesh_parameters_.geometry.length;
   auto pattern = [L](double z, double t) {
     const double v = 0.4, w = 0.05 * L;  // [cm/ms], [cm]
@@ -170,8 +195,7 @@ void Simulation::run() {
   };
 
   std::unique_ptr<GridSeries> fibers_out, volume_out;
-  PetscVec fiber_vm, volume_vm;
-  MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh->fiber_dm(), fiber_vm.out()));
+  PetscVec volume_vm;
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh->volume_dm(), volume_vm.out()));
   {
     auto scope = timer.scope("output");
@@ -188,18 +212,50 @@ void Simulation::run() {
       volume_out->write_cell_field("tissue", tissue, 1);
     }
   }
-
-  const auto steps = static_cast<long>(std::llround(run_parameters_.end_time / run_parameters_.output_interval));
-  for (long s = 0; s <= steps; ++s) {
-    const double t = std::min(run_parameters_.end_time, s * run_parameters_.output_interval);
+  auto write = [&](double t) {
     auto scope = timer.scope("output");
-    fill(mesh->fiber_dm(), fiber_vm, t);
+    if (fibers_out) {
+      std::vector<GridSeries::Field> fields{{"Vm", fibers->vm(), 1}};
+      if (run_parameters_.write_gates) {
+        for (int g = 1; g <= 3; ++g) fields.push_back({std::string(1, "Vmhn"[g]), fibers->state(g), 1});
+      }
+      fibers_out->write_step(t, fields);
+    }
     fill(mesh->volume_dm(), volume_vm, t);
-    if (fibers_out) fibers_out->write_step(t, {{"Vm", fiber_vm, 1}});
     if (volume_out) volume_out->write_step(t, {{"Vm", volume_vm, 1}});
+  };
+
+  // The time loop, one splitting step at a time: stimulate, react (0D), diffuse (1D), and
+  // write every output interval.
+  const double dt = fiber_parameters_.splitting.dt_splitting;
+  // Output times and the end fall on the nearest splitting step (the end on the next one),
+  // each written with its true time.
+  const auto steps = static_cast<long>(std::ceil(run_parameters_.end_time / dt - 1e-9));
+  auto output_step = [&](long k) { return std::llround(static_cast<double>(k) * run_parameters_.output_interval / dt); };
+  long outputs = 1;
+  log.info(fmt::format("fibers: {} splitting, dt_0D {:g} us, dt_1D {:g} us, dt {:g} us, {} steps",
+                       fiber_parameters_.splitting.scheme == SplittingParameters::Scheme::strang ? "Strang" : "Godunov",
+                       1e3 * fiber_parameters_.splitting.dt_0d, 1e3 * fiber_parameters_.splitting.dt_1d, 1e3 * dt, steps));
+  probes.record(0.0, fibers->vm());
+  write(0.0);
+  try {
+    for (long n = 1; n <= steps; ++n) {
+      fibers->step();  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
+      probes.record(fibers->time(), fibers->vm());
+      if (n >= output_step(outputs) || n == steps) {
+        write(fibers->time());
+        if (outputs % 10 == 0) log.info(fmt::format("t = {:g} ms", fibers->time()));
+        while (output_step(outputs) <= n) ++outputs;
+      }
+    }
+    fibers->check_blowup();
+  } catch (const RuntimeError&) {
+    probes.write(dir, comm_);  // the traces up to a blow-up are what its user needs
+    throw;
   }
   {
     auto scope = timer.scope("output");
+    probes.write(dir, comm_);
     fibers_out.reset();
     volume_out.reset();
   }

@@ -1,5 +1,6 @@
 # Sources of the io layer: parallel HDF5, XDMF time series, the run log and summary.
 target_sources(muscle_emg_core PRIVATE
+  fiber_probes.cpp
   grid_series.cpp
   hdf5_file.cpp
   run_report.cpp)

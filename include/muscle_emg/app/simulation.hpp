@@ -10,10 +10,28 @@
 #include <string>
 
 #include "muscle_emg/app/command_line.hpp"
+#include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
+#include "muscle_emg/fiber/monodomain_1d.hpp"
+#include "muscle_emg/fiber/operator_splitting.hpp"
+#include "muscle_emg/fiber/stimulation.hpp"
+#include "muscle_emg/io/fiber_probes.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
 
 namespace muscle_emg {
+
+/// The fiber model (0D cells, 1D diffusion, splitting, stimuli, probes), read and checked
+/// with the scenario.
+struct FiberModelParameters {
+  HodgkinHuxleyParameters cell;
+  MonodomainParameters diffusion;
+  SplittingParameters splitting;
+  StimuliParameters stimuli;
+  ProbeParameters probes;
+
+  /// Reads the keys each part declares (cell., fiber.); located InputErrors for bad input.
+  static FiberModelParameters from(const ScenarioView& scenario, const MeshParameters& mesh);
+};
 
 /// Run control: how long, how often to write, and where.
 struct RunParameters {
@@ -22,6 +40,7 @@ struct RunParameters {
   std::string directory = "output";
   bool write_fibers = true;
   bool write_volume = true;
+  bool write_gates = false;  ///< m, h, n into fibers.h5 beside Vm
 
   static void declare(ParameterRegistry& registry);
   static RunParameters from(const ScenarioView& scenario);
@@ -45,6 +64,7 @@ class Simulation {
   Scenario scenario_;
   MeshParameters mesh_parameters_;
   RunParameters run_parameters_;
+  FiberModelParameters fiber_parameters_;
   int ranks_ = 1;
   Decomposition decomposition_;
 };
