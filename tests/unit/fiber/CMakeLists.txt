@@ -1,2 +1,3 @@
 muscle_emg_unit_test(test_monodomain_1d test_monodomain_1d.cpp)
 muscle_emg_unit_test(test_operator_splitting test_operator_splitting.cpp)
+muscle_emg_unit_test(test_stimulation test_stimulation.cpp)
