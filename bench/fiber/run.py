@@ -73,8 +73,8 @@ def main():
                 break
         return best
 
-    b_ours_dt = largest("ours", [0.003, 0.006, 0.01, 0.015, 0.02, 0.025, 0.03, 0.04], ours_cv)
-    b_neuron_dt = largest("NEURON", [0.001, 0.0025, 0.005, 0.01, 0.02, 0.025, 0.05, 0.1],
+    b_ours_dt = largest("ours", [0.003, 0.006, 0.01, 0.015, 0.02, 0.025, 0.03, 0.035, 0.04], ours_cv)
+    b_neuron_dt = largest("NEURON", [0.001, 0.0025, 0.005, 0.01, 0.02, 0.025, 0.03, 0.035, 0.04, 0.05, 0.1],
                           lambda dt: value(neuron + ["cv", "0.01", repr(dt)]))
     b_ours = value([ours, "run", repr(b_ours_dt / 2), repr(b_ours_dt), repr(b_ours_dt), "5"])
     b_neuron = value(neuron + ["perf", repr(b_neuron_dt), "5"])
