@@ -30,7 +30,8 @@ constexpr PetscInt fibers = 10, nodes = 1481;
 constexpr double h = 0.01;  // [cm]
 
 // Best of 3 rounds of seconds per call (each round repeats `call` for at least 0.2 s).
-double seconds_per_call(const std::function<void()>& call, const std::function<void()>& reset = [] {}) {
+double seconds_per_call(
+    const std::function<void()>& call, const std::function<void()>& reset = [] {}) {
   double best = 1e30;
   for (int round = 0; round < 3; ++round) {
     reset();
@@ -103,7 +104,8 @@ double conduction_velocity(double hh, const SplittingParameters& s) {
 void performance() {
   const auto n = static_cast<std::size_t>(fibers * nodes);
   std::printf("fiber benchmark: %d fibers x %d nodes = %zu nodes, one core\n", int(fibers), int(nodes), n);
-  std::printf("(baseline: plain scalar build of the same kernels, run here; ratio = baseline time / ours)\n\n");
+  std::printf(
+      "(baseline: plain scalar build of the same kernels, run here; ratio = baseline time / ours)\n\n");
 
   // ---- 0D alone
   HodgkinHuxley1952 cell{HodgkinHuxleyParameters{}};
@@ -118,11 +120,13 @@ void performance() {
     }
   };
   const double dt0 = 0.0015;
-  const double t0d = seconds_per_call([&] { cell.heun_step(dt0, n, vm.data(), m.data(), hg.data(), ng.data(), nullptr); }, reset);
+  const double t0d = seconds_per_call(
+      [&] { cell.heun_step(dt0, n, vm.data(), m.data(), hg.data(), ng.data(), nullptr); }, reset);
   const double t0d_ref = seconds_per_call(
       [&] { cell.heun_step_reference(dt0, n, vm.data(), m.data(), hg.data(), ng.data(), nullptr); }, reset);
-  std::printf("0D Heun step        %8.2f ns/node  %10.3g node-steps/s   scalar %8.2f ns/node   ratio %5.1fx\n",
-              1e9 * t0d / n, n / t0d, 1e9 * t0d_ref / n, t0d_ref / t0d);
+  std::printf(
+      "0D Heun step        %8.2f ns/node  %10.3g node-steps/s   scalar %8.2f ns/node   ratio %5.1fx\n",
+      1e9 * t0d / n, n / t0d, 1e9 * t0d_ref / n, t0d_ref / t0d);
 
   // ---- 1D alone (CN, 1 us)
   PetscDm dm = test::straight_fibers(PETSC_COMM_SELF, fibers, 1, nodes, h, 1);
@@ -133,23 +137,32 @@ void performance() {
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, v.out()));
   auto reset_v = [&] {
     VecWriteView w(v);
-    for (PetscInt k = 0; k < w.size(); ++k) w[k] = -75.0 + 100.0 * std::exp(-std::pow((k / fibers - 740) / 30.0, 2));
+    for (PetscInt k = 0; k < w.size(); ++k)
+      w[k] = -75.0 + 100.0 * std::exp(-std::pow((k / fibers - 740) / 30.0, 2));
   };
   const double t1d = seconds_per_call([&] { d_thomas.step(v); }, reset_v);
   const double t1d_cg = seconds_per_call([&] { d_cg.step(v); }, reset_v);
   std::vector<double> bd(n), bo(n), ao(n), inv(n), up(n), work(n), vs(n);
   const double c = 3.828 / 500.0;
-  bench::scalar_coefficients(fibers, nodes, h, c, 0.001, 0.5, bd.data(), bo.data(), ao.data(), inv.data(), up.data());
+  bench::scalar_coefficients(fibers, nodes, h, c, 0.001, 0.5, bd.data(), bo.data(), ao.data(), inv.data(),
+                             up.data());
   auto reset_vs = [&] {
-    for (std::size_t k = 0; k < n; ++k) vs[k] = -75.0 + 100.0 * std::exp(-std::pow((double(k / fibers) - 740) / 30.0, 2));
+    for (std::size_t k = 0; k < n; ++k)
+      vs[k] = -75.0 + 100.0 * std::exp(-std::pow((double(k / fibers) - 740) / 30.0, 2));
   };
   const double t1d_ref = seconds_per_call(
-      [&] { bench::scalar_theta_step(fibers, nodes, bd.data(), bo.data(), ao.data(), inv.data(), up.data(), work.data(), vs.data()); },
+      [&] {
+        bench::scalar_theta_step(fibers, nodes, bd.data(), bo.data(), ao.data(), inv.data(), up.data(),
+                                 work.data(), vs.data());
+      },
       reset_vs);
-  std::printf("1D CN step thomas   %8.2f ns/node  %10.3g node-steps/s   scalar %8.2f ns/node   ratio %5.1fx\n",
-              1e9 * t1d / n, n / t1d, 1e9 * t1d_ref / n, t1d_ref / t1d);
-  std::printf("1D CN step petsc_cg %8.2f ns/node  %10.3g node-steps/s   (%ld iteration/solve; %.1fx the thomas time)\n",
-              1e9 * t1d_cg / n, n / t1d_cg, long(d_cg.last_iterations()), t1d_cg / t1d);
+  std::printf(
+      "1D CN step thomas   %8.2f ns/node  %10.3g node-steps/s   scalar %8.2f ns/node   ratio %5.1fx\n",
+      1e9 * t1d / n, n / t1d, 1e9 * t1d_ref / n, t1d_ref / t1d);
+  std::printf(
+      "1D CN step petsc_cg %8.2f ns/node  %10.3g node-steps/s   (%ld iteration/solve; %.1fx the thomas "
+      "time)\n",
+      1e9 * t1d_cg / n, n / t1d_cg, long(d_cg.last_iterations()), t1d_cg / t1d);
   // PETSc's fixed cost per solve: the same on one fiber of 11 nodes.
   PetscDm tiny = test::straight_fibers(PETSC_COMM_SELF, 1, 1, 11, h, 1);
   Monodomain1D tiny_thomas(tiny, thomas, 1.0, 0.001), tiny_cg(tiny, cg, 1.0, 0.001);
@@ -158,7 +171,8 @@ void performance() {
   MUSCLE_EMG_PETSC(VecSet(tv, -75.0));
   const double tt = seconds_per_call([&] { tiny_thomas.step(tv); });
   const double tc = seconds_per_call([&] { tiny_cg.step(tv); });
-  std::printf("per-solve overhead  petsc_cg %.2f us, thomas %.3f us (1 fiber x 11 nodes)\n\n", 1e6 * tc, 1e6 * tt);
+  std::printf("per-solve overhead  petsc_cg %.2f us, thomas %.3f us (1 fiber x 11 nodes)\n\n", 1e6 * tc,
+              1e6 * tt);
 
   // ---- full Strang step at the paper's steps: Heun 1.5 us, CN 1 us, splitting 3 us
   Fiber f = make(fibers, nodes, h, steps(0.0015, 0.001, 0.003), 0.5);
@@ -169,15 +183,18 @@ void performance() {
   const double tstep_ref = seconds_per_call([&] {
     cell.heun_step_reference(dt0, n, vm.data(), m.data(), hg.data(), ng.data(), nullptr);
     for (int s = 0; s < 3; ++s)
-      bench::scalar_theta_step(fibers, nodes, bd.data(), bo.data(), ao.data(), inv.data(), up.data(), work.data(), vm.data());
+      bench::scalar_theta_step(fibers, nodes, bd.data(), bo.data(), ao.data(), inv.data(), up.data(),
+                               work.data(), vm.data());
     cell.heun_step_reference(dt0, n, vm.data(), m.data(), hg.data(), ng.data(), nullptr);
   });
-  std::printf("Strang step (3 us)  %8.2f ns/node  %10.3g node-steps/s   scalar %8.2f ns/node   ratio %5.1fx\n",
-              1e9 * tstep / n, n / tstep, 1e9 * tstep_ref / n, tstep_ref / tstep);
-  std::printf("ns per fiber node per Heun step, 1D included: %.2f (scalar build: %.2f; target <= 20, opendihu ~26)\n",
-              1e9 * tstep / n / 2, 1e9 * tstep_ref / n / 2);
-  std::printf("wall time per simulated ms at the paper's steps: %.4f s (scalar build: %.4f s)\n", tstep / 0.003,
-              tstep_ref / 0.003);
+  std::printf(
+      "Strang step (3 us)  %8.2f ns/node  %10.3g node-steps/s   scalar %8.2f ns/node   ratio %5.1fx\n",
+      1e9 * tstep / n, n / tstep, 1e9 * tstep_ref / n, tstep_ref / tstep);
+  std::printf(
+      "ns per fiber node per Heun step, 1D included: %.2f (scalar build: %.2f; target <= 20, opendihu ~26)\n",
+      1e9 * tstep / n / 2, 1e9 * tstep_ref / n / 2);
+  std::printf("wall time per simulated ms at the paper's steps: %.4f s (scalar build: %.4f s)\n",
+              tstep / 0.003, tstep_ref / 0.003);
   std::printf("memory: %.0f bytes per fiber node = %.1f bytes per state value (4 states; target <= 100)\n",
               f.solver->bytes_per_node(), f.solver->bytes_per_node() / 4);
 }
@@ -194,7 +211,8 @@ int main(int argc, char** argv) {
       const auto s = steps(std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]));
       std::printf("cv %.6f\n", conduction_velocity(std::atof(argv[2]), s));
     } else if (mode == "run" && argc >= 6) {
-      Fiber f = make(fibers, nodes, h, steps(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4])), 0.5);
+      Fiber f =
+          make(fibers, nodes, h, steps(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4])), 0.5);
       const double ms = std::atof(argv[5]);
       const auto start = std::chrono::steady_clock::now();
       f.solver->advance_to(ms);

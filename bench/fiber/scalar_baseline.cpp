@@ -2,8 +2,8 @@
 
 namespace muscle_emg::bench {
 
-void scalar_coefficients(std::size_t F, std::size_t Z, double h, double c, double dt, double theta, double* b_diag,
-                         double* b_off, double* a_off, double* inv, double* upper) {
+void scalar_coefficients(std::size_t F, std::size_t Z, double h, double c, double dt, double theta,
+                         double* b_diag, double* b_off, double* a_off, double* inv, double* upper) {
   const double s = dt * c;
   for (std::size_t f = 0; f < F; ++f) {
     double previous_upper = 0, previous_off = 0;
@@ -25,8 +25,8 @@ void scalar_coefficients(std::size_t F, std::size_t Z, double h, double c, doubl
   }
 }
 
-void scalar_theta_step(std::size_t F, std::size_t Z, const double* b_diag, const double* b_off, const double* a_off,
-                       const double* inv, const double* upper, double* work, double* v) {
+void scalar_theta_step(std::size_t F, std::size_t Z, const double* b_diag, const double* b_off,
+                       const double* a_off, const double* inv, const double* upper, double* work, double* v) {
   for (std::size_t f = 0; f < F; ++f) {
     for (std::size_t k = 0; k < Z; ++k) {
       const std::size_t n = f + F * k;

@@ -10,7 +10,8 @@ namespace muscle_emg {
 
 void MonodomainParameters::declare(ParameterRegistry& r) {
   r.real("fiber.conductivity", Dimension::conductivity, 3.828, Range::positive(),
-         "Effective conductivity sigma_eff along the fibers (sigma_i sigma_e / (sigma_i + sigma_e) of 8.93 and 6.7).");
+         "Effective conductivity sigma_eff along the fibers (sigma_i sigma_e / (sigma_i + sigma_e) of 8.93 "
+         "and 6.7).");
   r.real("fiber.surface_to_volume", Dimension::surface_to_volume, 500.0, Range::positive(),
          "Membrane surface to volume ratio Am of the fibers.");
   r.real("fiber.theta", Dimension::none, 0.5, Range::between(0.5, 1.0),
@@ -19,9 +20,11 @@ void MonodomainParameters::declare(ParameterRegistry& r) {
            "1D mass matrix: lumped (an M-matrix, matches the nodewise 0D reaction) or consistent.");
   r.choice("fiber.solver", {"thomas", "petsc_cg"}, "thomas",
            "1D solver: batched Thomas (partition method across ranks along z) or PETSc CG (prefix fiber_).");
-  r.real("fiber.petsc_rtol", Dimension::none, 1e-12, Range::positive(), "petsc_cg: relative residual tolerance.");
-  r.string("fiber.petsc_options", std::string(""),
-           "petsc_cg: PETSc options for the 1D KSP, given without the prefix fiber_ (e.g. \"-ksp_monitor\").");
+  r.real("fiber.petsc_rtol", Dimension::none, 1e-12, Range::positive(),
+         "petsc_cg: relative residual tolerance.");
+  r.string(
+      "fiber.petsc_options", std::string(""),
+      "petsc_cg: PETSc options for the 1D KSP, given without the prefix fiber_ (e.g. \"-ksp_monitor\").");
 }
 
 MonodomainParameters MonodomainParameters::from(const ScenarioView& s) {
@@ -70,7 +73,8 @@ void Monodomain1D::assemble(DM dm) {
   PetscInt M = 0, N = 0, P = 0, dof = 0, width = 0;
   MUSCLE_EMG_PETSC(DMDAGetInfo(dm, nullptr, &M, &N, &P, nullptr, nullptr, nullptr, &dof, &width, nullptr,
                                nullptr, nullptr, nullptr));
-  MUSCLE_EMG_VERIFY(dof == 1 && width >= 1, "Monodomain1D needs a fiber DMDA with dof 1 and stencil width >= 1");
+  MUSCLE_EMG_VERIFY(dof == 1 && width >= 1,
+                    "Monodomain1D needs a fiber DMDA with dof 1 and stencil width >= 1");
   MUSCLE_EMG_PETSC(DMDAGetCorners(dm, &box_.xs, &box_.ys, &box_.zs, &box_.nx, &box_.ny, &box_.nz));
   global_nz_ = P;
   fibers_ = box_.nx * box_.ny;
@@ -94,10 +98,10 @@ void Monodomain1D::assemble(DM dm) {
     const PetscInt b = a + 3 * gnx * gny;
     const double d = std::hypot(xyz[b] - xyz[a], xyz[b + 1] - xyz[a + 1], xyz[b + 2] - xyz[a + 2]);
     MUSCLE_EMG_VERIFY(d > 0, "Monodomain1D: fiber (" + std::to_string(i) + ", " + std::to_string(j) +
-                                 ") has coincident nodes " + std::to_string(k) + " and " + std::to_string(k + 1));
+                                 ") has coincident nodes " + std::to_string(k) + " and " +
+                                 std::to_string(k + 1));
     return d;
   };
-
 
   // Element lengths: up[f + F k] between local nodes k and k+1 (0 past the fiber's end),
   // below[f] between node zs-1 and zs (0 on the first rank of the column).
@@ -168,7 +172,8 @@ void Monodomain1D::step(Vec vm) {
 }
 
 void Monodomain1D::step(double* vm) {
-  if (column_size_ > 1 && (parameters_.theta < 1.0 || parameters_.mass == MonodomainParameters::Mass::consistent))
+  if (column_size_ > 1 &&
+      (parameters_.theta < 1.0 || parameters_.mass == MonodomainParameters::Mass::consistent))
     exchange_halo(vm);
   if (parameters_.solver == MonodomainParameters::Solver::petsc_cg) {
     petsc_solve(vm);
@@ -183,10 +188,10 @@ void Monodomain1D::exchange_halo(const double* vm) {
   const int count = static_cast<int>(fibers_);
   const double* first = vm;
   const double* last = vm + fibers_ * (slices_ - 1);
-  MPI_Sendrecv(first, count, MPI_DOUBLE, below_, 11, halo_above_.data(), count, MPI_DOUBLE, above_, 11, column_,
-               MPI_STATUS_IGNORE);
-  MPI_Sendrecv(last, count, MPI_DOUBLE, above_, 12, halo_below_.data(), count, MPI_DOUBLE, below_, 12, column_,
-               MPI_STATUS_IGNORE);
+  MPI_Sendrecv(first, count, MPI_DOUBLE, below_, 11, halo_above_.data(), count, MPI_DOUBLE, above_, 11,
+               column_, MPI_STATUS_IGNORE);
+  MPI_Sendrecv(last, count, MPI_DOUBLE, above_, 12, halo_below_.data(), count, MPI_DOUBLE, below_, 12,
+               column_, MPI_STATUS_IGNORE);
 }
 
 // rhs = B vm. `rhs` may alias `vm`: slice k is overwritten only after slice k+1 has used it,
@@ -360,7 +365,8 @@ void Monodomain1D::setup_petsc(DM dm) {
   MPI_Comm comm = PETSC_COMM_WORLD;
   MUSCLE_EMG_PETSC(PetscObjectGetComm(reinterpret_cast<PetscObject>(dm), &comm));
   const PetscInt n = fibers_ * slices_;
-  MUSCLE_EMG_PETSC(MatCreateAIJ(comm, n, n, PETSC_DETERMINE, PETSC_DETERMINE, 3, nullptr, 1, nullptr, matrix_.out()));
+  MUSCLE_EMG_PETSC(
+      MatCreateAIJ(comm, n, n, PETSC_DETERMINE, PETSC_DETERMINE, 3, nullptr, 1, nullptr, matrix_.out()));
   ISLocalToGlobalMapping map = nullptr;
   MUSCLE_EMG_PETSC(DMGetLocalToGlobalMapping(dm, &map));
   MUSCLE_EMG_PETSC(MatSetLocalToGlobalMapping(matrix_, map, map));
@@ -420,9 +426,10 @@ void Monodomain1D::petsc_solve(double* vm) {
   MUSCLE_EMG_PETSC(KSPGetConvergedReason(ksp_, &reason));
   MUSCLE_EMG_PETSC(KSPGetIterationNumber(ksp_, &last_iterations_));
   if (reason < 0) {
-    throw RuntimeError("fiber 1D solve (petsc_cg, prefix fiber_) diverged: " + std::string(KSPConvergedReasons[reason]) +
-                       " after " + std::to_string(last_iterations_) +
-                       " iterations (hint: check -fiber_ksp_* options or use fiber.solver: thomas)");
+    throw RuntimeError(
+        "fiber 1D solve (petsc_cg, prefix fiber_) diverged: " + std::string(KSPConvergedReasons[reason]) +
+        " after " + std::to_string(last_iterations_) +
+        " iterations (hint: check -fiber_ksp_* options or use fiber.solver: thomas)");
   }
 }
 

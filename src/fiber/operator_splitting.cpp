@@ -2,9 +2,9 @@
 
 #include <petscdmda.h>
 
+#include <fmt/format.h>
 #include <cmath>
 #include <optional>
-#include <fmt/format.h>
 
 #include "muscle_emg/scenario/scenario.hpp"
 #include "muscle_emg/util/error.hpp"
@@ -26,9 +26,11 @@ long integer_ratio(double span, double step) {
 }
 
 void SplittingParameters::declare(ParameterRegistry& r) {
-  r.choice("fiber.splitting", {"strang", "godunov"}, "strang",
-           "Operator splitting of 0D and 1D: strang (0D dt/2, 1D dt, 0D dt/2; 2nd order) or godunov (1st order).");
-  r.real("fiber.dt_0d", Dimension::time, 0.0015, Range::positive(), "Heun step of the 0D cells (paper: 1.5 us).");
+  r.choice(
+      "fiber.splitting", {"strang", "godunov"}, "strang",
+      "Operator splitting of 0D and 1D: strang (0D dt/2, 1D dt, 0D dt/2; 2nd order) or godunov (1st order).");
+  r.real("fiber.dt_0d", Dimension::time, 0.0015, Range::positive(),
+         "Heun step of the 0D cells (paper: 1.5 us).");
   r.real("fiber.dt_1d", Dimension::time, 0.001, Range::positive(), "Step of the 1D diffusion (paper: 1 us).");
   r.real("fiber.dt_splitting", Dimension::time, 0.003, Range::positive(),
          "Splitting step; the 0D and 1D steps must divide its parts exactly (paper: 3 us).");
@@ -49,7 +51,8 @@ SplittingParameters SplittingParameters::from(const ScenarioView& s) {
   if (integer_ratio(reaction, p.dt_0d) < 0) {
     s.fail("fiber.dt_0d",
            fmt::format("{} does not divide {} ({} = {}, {} splitting)", micro(p.dt_0d), part,
-                       strang ? "dt_splitting/2" : "dt_splitting", micro(reaction), strang ? "Strang" : "Godunov"),
+                       strang ? "dt_splitting/2" : "dt_splitting", micro(reaction),
+                       strang ? "Strang" : "Godunov"),
            fmt::format("a 0D step that fits a whole number of times into {}, e.g. {}", micro(reaction),
                        micro(reaction / std::max(1.0, std::ceil(reaction / p.dt_0d)))));
   }
@@ -66,14 +69,16 @@ SplittingParameters SplittingParameters::from(const ScenarioView& s) {
 std::array<long, 2> SplittingParameters::substeps() const {
   const double reaction = scheme == Scheme::strang ? dt_splitting / 2 : dt_splitting;
   const long n0 = integer_ratio(reaction, dt_0d), n1 = integer_ratio(dt_splitting, dt_1d);
-  MUSCLE_EMG_VERIFY(n0 > 0 && n1 > 0, fmt::format("fiber steps do not divide: dt_0d {} ms, dt_1d {} ms, dt_splitting {} ms",
-                                                  dt_0d, dt_1d, dt_splitting));
+  MUSCLE_EMG_VERIFY(n0 > 0 && n1 > 0,
+                    fmt::format("fiber steps do not divide: dt_0d {} ms, dt_1d {} ms, dt_splitting {} ms",
+                                dt_0d, dt_1d, dt_splitting));
   return {n0, n1};
 }
 
 OperatorSplitting::OperatorSplitting(DM fiber_dm, const HodgkinHuxleyParameters& cell,
-                                     const MonodomainParameters& diffusion, const SplittingParameters& splitting,
-                                     Stimulation& stimulation, PhaseTimer* timer)
+                                     const MonodomainParameters& diffusion,
+                                     const SplittingParameters& splitting, Stimulation& stimulation,
+                                     PhaseTimer* timer)
     : dm_(fiber_dm),
       cell_(cell),
       splitting_(splitting),
@@ -194,20 +199,29 @@ void OperatorSplitting::throw_blowup(int owner) {
     Vec coordinates = nullptr;
     MUSCLE_EMG_PETSC(DMGetCoordinates(dm_, &coordinates));
     VecReadView c(coordinates);
-    where = {blowup_time_, blowup_value_, static_cast<double>(xs + n % nx), static_cast<double>(ys + (n / nx) % ny),
-             static_cast<double>(zs + n / (nx * ny)), c[3 * n], c[3 * n + 1], c[3 * n + 2]};
+    where = {blowup_time_,
+             blowup_value_,
+             static_cast<double>(xs + n % nx),
+             static_cast<double>(ys + (n / nx) % ny),
+             static_cast<double>(zs + n / (nx * ny)),
+             c[3 * n],
+             c[3 * n + 1],
+             c[3 * n + 2]};
   }
   MPI_Bcast(where.data(), 8, MPI_DOUBLE, owner, comm);
   PetscInt nodes_along = 0;
-  MUSCLE_EMG_PETSC(DMDAGetInfo(dm_, nullptr, nullptr, nullptr, &nodes_along, nullptr, nullptr, nullptr, nullptr,
-                               nullptr, nullptr, nullptr, nullptr, nullptr));
+  MUSCLE_EMG_PETSC(DMDAGetInfo(dm_, nullptr, nullptr, nullptr, &nodes_along, nullptr, nullptr, nullptr,
+                               nullptr, nullptr, nullptr, nullptr, nullptr, nullptr));
   throw RuntimeError(fmt::format(
-      "fiber blow-up at t = {:.6g} ms: Vm = {:g} mV (NaN or |Vm| > {:g} mV) at fiber (i, j) = ({:.0f}, {:.0f}), "
-      "node k = {:.0f} of 0..{} (x, y, z = {:.4g}, {:.4g}, {:.4g} cm). Hint: the time steps are too large for "
-      "this stimulus and mesh; reduce fiber.dt_0d (Heun is explicit) and fiber.dt_splitting, or use fiber.theta: 1 "
+      "fiber blow-up at t = {:.6g} ms: Vm = {:g} mV (NaN or |Vm| > {:g} mV) at fiber (i, j) = ({:.0f}, "
+      "{:.0f}), "
+      "node k = {:.0f} of 0..{} (x, y, z = {:.4g}, {:.4g}, {:.4g} cm). Hint: the time steps are too large "
+      "for "
+      "this stimulus and mesh; reduce fiber.dt_0d (Heun is explicit) and fiber.dt_splitting, or use "
+      "fiber.theta: 1 "
       "(currently dt_0d {}, dt_1d {}, dt_splitting {})",
-      where[0], where[1], blowup_limit, where[2], where[3], where[4], nodes_along - 1, where[5], where[6], where[7],
-      micro(splitting_.dt_0d), micro(splitting_.dt_1d), micro(splitting_.dt_splitting)));
+      where[0], where[1], blowup_limit, where[2], where[3], where[4], nodes_along - 1, where[5], where[6],
+      where[7], micro(splitting_.dt_0d), micro(splitting_.dt_1d), micro(splitting_.dt_splitting)));
 }
 
 }  // namespace muscle_emg

@@ -9,13 +9,16 @@
 namespace muscle_emg {
 
 void StimuliParameters::declare(ParameterRegistry& r) {
-  r.records("fiber.stimuli", "Stimuli applied to fiber nodes at given times (current pulses or voltage clamps).");
+  r.records("fiber.stimuli",
+            "Stimuli applied to fiber nodes at given times (current pulses or voltage clamps).");
   r.integers("fiber.stimuli[].fibers", {}, Range::at_least(0),
              "Stimulated fibers as flattened (i, j) pairs, e.g. [3, 3, 0, 6]; empty: every fiber.");
-  r.reals("fiber.stimuli[].times", Dimension::time, {}, Range::non_negative(), "Start times of the stimulus.");
+  r.reals("fiber.stimuli[].times", Dimension::time, {}, Range::non_negative(),
+          "Start times of the stimulus.");
   r.real("fiber.stimuli[].position", Dimension::fraction, 0.5, Range::between(0, 1),
          "Position along the fiber as a fraction of its nodes (0.5: the innervation zone in the middle).");
-  r.integer("fiber.stimuli[].nodes", 1, Range::at_least(1), "Consecutive fiber nodes stimulated, centred at position.");
+  r.integer("fiber.stimuli[].nodes", 1, Range::at_least(1),
+            "Consecutive fiber nodes stimulated, centred at position.");
   r.choice("fiber.stimuli[].kind", {"current", "clamp"}, "current",
            "current: a current pulse of `amplitude`; clamp: Vm held at `value`.");
   r.real("fiber.stimuli[].amplitude", Dimension::current_density, 400.0, Range::any(),
@@ -34,7 +37,9 @@ StimuliParameters StimuliParameters::from(const ScenarioView& s, PetscInt fibers
     if (pairs.size() % 2 != 0) item.fail("fibers", "an odd number of indices", "(i, j) pairs, flattened");
     for (std::size_t n = 0; n < pairs.size(); n += 2) {
       if (pairs[n] >= fibers_x || pairs[n + 1] >= fibers_y) {
-        item.fail("fibers", "fiber (" + std::to_string(pairs[n]) + ", " + std::to_string(pairs[n + 1]) + ") is outside the grid",
+        item.fail("fibers",
+                  "fiber (" + std::to_string(pairs[n]) + ", " + std::to_string(pairs[n + 1]) +
+                      ") is outside the grid",
                   "i < " + std::to_string(fibers_x) + ", j < " + std::to_string(fibers_y));
       }
       spec.fibers.push_back({static_cast<PetscInt>(pairs[n]), static_cast<PetscInt>(pairs[n + 1])});
@@ -70,7 +75,8 @@ bool Stimulation::schedule(PetscInt i, PetscInt j, PetscInt node_k, double start
                     "Stimulation::schedule: unknown protocol id " + std::to_string(protocol));
   if (!owns(i, j, node_k)) return false;
   const PetscInt node = (i - box_.xs) + box_.nx * ((j - box_.ys) + box_.ny * (node_k - box_.zs));
-  const Event e{start_time, start_time + protocols_[static_cast<std::size_t>(protocol)].duration, node, protocol};
+  const Event e{start_time, start_time + protocols_[static_cast<std::size_t>(protocol)].duration, node,
+                protocol};
   const auto at = std::upper_bound(waiting_.begin(), waiting_.end(), e,
                                    [](const Event& a, const Event& b) { return a.start < b.start; });
   waiting_.insert(at, e);
@@ -80,8 +86,10 @@ bool Stimulation::schedule(PetscInt i, PetscInt j, PetscInt node_k, double start
 void Stimulation::schedule(const StimuliParameters& parameters, PetscInt fiber_nodes) {
   for (const StimulusSpec& spec : parameters.stimuli) {
     const int id = add_protocol(spec.protocol);
-    const auto centre = static_cast<PetscInt>(std::llround(spec.position * static_cast<double>(fiber_nodes - 1)));
-    const PetscInt first = std::clamp<PetscInt>(centre - (spec.nodes - 1) / 2, 0, std::max<PetscInt>(0, fiber_nodes - spec.nodes));
+    const auto centre =
+        static_cast<PetscInt>(std::llround(spec.position * static_cast<double>(fiber_nodes - 1)));
+    const PetscInt first = std::clamp<PetscInt>(centre - (spec.nodes - 1) / 2, 0,
+                                                std::max<PetscInt>(0, fiber_nodes - spec.nodes));
     const PetscInt last = std::min(fiber_nodes, first + spec.nodes);
     auto each_fiber = [&](PetscInt i, PetscInt j) {
       for (double t : spec.times)

@@ -22,8 +22,10 @@ ProbeParameters ProbeParameters::from(const ScenarioView& s, long fibers_x, long
   ProbeParameters p;
   for (const auto& item : s.records("fiber.probes")) {
     Probe probe{item.integer("i"), item.integer("j"), item.real("position")};
-    if (probe.i >= fibers_x) item.fail("i", "fiber index outside the grid", "< fibers.count_x = " + std::to_string(fibers_x));
-    if (probe.j >= fibers_y) item.fail("j", "fiber index outside the grid", "< fibers.count_y = " + std::to_string(fibers_y));
+    if (probe.i >= fibers_x)
+      item.fail("i", "fiber index outside the grid", "< fibers.count_x = " + std::to_string(fibers_x));
+    if (probe.j >= fibers_y)
+      item.fail("j", "fiber index outside the grid", "< fibers.count_y = " + std::to_string(fibers_y));
     p.probes.push_back(probe);
   }
   return p;
@@ -31,13 +33,14 @@ ProbeParameters ProbeParameters::from(const ScenarioView& s, long fibers_x, long
 
 FiberProbes::FiberProbes(const ProbeParameters& parameters, DM fiber_dm) : dm_(fiber_dm) {
   PetscInt P = 0, xs, ys, zs, nx, ny, nz;
-  MUSCLE_EMG_PETSC(DMDAGetInfo(fiber_dm, nullptr, nullptr, nullptr, &P, nullptr, nullptr, nullptr, nullptr, nullptr,
-                               nullptr, nullptr, nullptr, nullptr));
+  MUSCLE_EMG_PETSC(DMDAGetInfo(fiber_dm, nullptr, nullptr, nullptr, &P, nullptr, nullptr, nullptr, nullptr,
+                               nullptr, nullptr, nullptr, nullptr, nullptr));
   MUSCLE_EMG_PETSC(DMDAGetCorners(fiber_dm, &xs, &ys, &zs, &nx, &ny, &nz));
   for (const auto& probe : parameters.probes) {
     const long k = std::lround(probe.position * static_cast<double>(P - 1));
     nodes_.push_back({probe.i, probe.j, k});
-    const bool mine = probe.i >= xs && probe.i < xs + nx && probe.j >= ys && probe.j < ys + ny && k >= zs && k < zs + nz;
+    const bool mine =
+        probe.i >= xs && probe.i < xs + nx && probe.j >= ys && probe.j < ys + ny && k >= zs && k < zs + nz;
     local_.push_back(mine ? (probe.i - xs) + nx * ((probe.j - ys) + ny * (k - zs)) : -1);
   }
   values_.resize(nodes_.size());
@@ -64,7 +67,8 @@ void FiberProbes::write(const std::string& directory, MPI_Comm comm) const {
     if (local_[p] >= 0)
       for (int d = 0; d < 3; ++d) positions[3 * p + d] = c[3 * local_[p] + d];
   }
-  MPI_Allreduce(MPI_IN_PLACE, positions.data(), static_cast<int>(positions.size()), MPI_DOUBLE, MPI_SUM, comm);
+  MPI_Allreduce(MPI_IN_PLACE, positions.data(), static_cast<int>(positions.size()), MPI_DOUBLE, MPI_SUM,
+                comm);
   Hdf5File file(directory + "/probes.h5", Hdf5File::Mode::create, comm);
   file.write_replicated("/time", times_, {steps});
   file.write_replicated("/probes/nodes", nodes, {P, 3});

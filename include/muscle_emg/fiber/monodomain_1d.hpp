@@ -46,13 +46,13 @@ class ScenarioView;
 struct MonodomainParameters {
   enum class Mass { lumped, consistent };
   enum class Solver { thomas, petsc_cg };
-  double conductivity = 3.828;      ///< sigma_eff along the fiber [mS/cm]
+  double conductivity = 3.828;       ///< sigma_eff along the fiber [mS/cm]
   double surface_to_volume = 500.0;  ///< Am [1/cm]
-  double theta = 0.5;               ///< 0.5 Crank-Nicolson, 1 implicit Euler
+  double theta = 0.5;                ///< 0.5 Crank-Nicolson, 1 implicit Euler
   Mass mass = Mass::lumped;
   Solver solver = Solver::thomas;
-  double rtol = 1e-12;              ///< petsc_cg: relative residual tolerance
-  std::string petsc_options;        ///< petsc_cg: extra options, inserted under the prefix fiber_
+  double rtol = 1e-12;        ///< petsc_cg: relative residual tolerance
+  std::string petsc_options;  ///< petsc_cg: extra options, inserted under the prefix fiber_
 
   static void declare(ParameterRegistry& registry);
   static MonodomainParameters from(const ScenarioView& scenario);
@@ -90,8 +90,8 @@ class Monodomain1D {
   void setup_petsc(DM dm);
   void exchange_halo(const double* vm);
   void apply_rhs(const double* vm, double* rhs);  // rhs may alias vm
-  void thomas_solve(double* x) const;          // in place: rhs in, A_loc^{-1} rhs out
-  void correct_with_reduced_system(double* x);  // pz > 1
+  void thomas_solve(double* x) const;             // in place: rhs in, A_loc^{-1} rhs out
+  void correct_with_reduced_system(double* x);    // pz > 1
   void petsc_solve(double* vm);
 
   MonodomainParameters parameters_;
@@ -99,26 +99,27 @@ class Monodomain1D {
   double diffusivity_;  // c = sigma_eff / (Am Cm) [cm^2/ms]
   GridBox box_;
   PetscInt global_nz_ = 0;
-  PetscInt fibers_ = 0;  // local fibers, the length of one z-slice
-  PetscInt slices_ = 0;  // local nodes per fiber
+  PetscInt fibers_ = 0;              // local fibers, the length of one z-slice
+  PetscInt slices_ = 0;              // local nodes per fiber
   MPI_Comm column_ = MPI_COMM_NULL;  // the ranks that share these fibers, ordered along z
   int column_rank_ = 0, column_size_ = 1;
   int below_ = MPI_PROC_NULL, above_ = MPI_PROC_NULL;
 
   // Per local node n = f + fibers_ k: matrix entries of node k with k+1 (off) and itself (diag).
   std::vector<double> a_diag_, a_off_, b_diag_, b_off_;  // a_diag_ only until factored
-  std::vector<double> a_off_below_, b_off_below_;  // per fiber: coupling of node zs-1 with zs
-  std::vector<double> inverse_pivot_, upper_factor_;  // Thomas LU factors of the local block
+  std::vector<double> a_off_below_, b_off_below_;        // per fiber: coupling of node zs-1 with zs
+  std::vector<double> inverse_pivot_, upper_factor_;     // Thomas LU factors of the local block
   std::vector<double> rhs_;
   std::vector<double> halo_below_, halo_above_;  // Vm of nodes zs-1 and zs+nz, per fiber
-  std::vector<double> slice_buffer_;              // 2 slices: old values while rhs overwrites vm
+  std::vector<double> slice_buffer_;             // 2 slices: old values while rhs overwrites vm
 
   // pz > 1: segment responses to unit end couplings and the reduced system (per fiber, dense LU).
-  std::vector<double> response_below_, response_above_;  // u = A_loc^-1 (a_below e_1), w = A_loc^-1 (a_last e_n)
+  std::vector<double> response_below_,
+      response_above_;  // u = A_loc^-1 (a_below e_1), w = A_loc^-1 (a_last e_n)
   int reduced_size_ = 0;
-  std::vector<int> reduced_first_, reduced_last_;  // per column rank: unknown index of its first/last node
-  std::vector<double> reduced_lu_;                 // [fiber][R x R]
-  std::vector<int> reduced_pivots_;                // [fiber][R]
+  std::vector<int> reduced_first_, reduced_last_;   // per column rank: unknown index of its first/last node
+  std::vector<double> reduced_lu_;                  // [fiber][R x R]
+  std::vector<int> reduced_pivots_;                 // [fiber][R]
   std::vector<double> end_values_, gathered_ends_;  // [2 fibers] local y ends / [column][2 fibers]
 
   // petsc_cg

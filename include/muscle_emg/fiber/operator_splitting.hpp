@@ -64,7 +64,8 @@ class OperatorSplitting {
   /// nodes start at the cell's rest state, time 0. `timer` (may be nullptr) receives the phases
   /// "0D" and "1D".
   OperatorSplitting(DM fiber_dm, const HodgkinHuxleyParameters& cell, const MonodomainParameters& diffusion,
-                    const SplittingParameters& splitting, Stimulation& stimulation, PhaseTimer* timer = nullptr);
+                    const SplittingParameters& splitting, Stimulation& stimulation,
+                    PhaseTimer* timer = nullptr);
 
   /// Collective. One splitting step from time() to time() + dt_splitting.
   void step();

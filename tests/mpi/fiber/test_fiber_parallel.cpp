@@ -44,7 +44,8 @@ void initial_profile(DM dm, Vec v) {
   PetscInt n = 0;
   for (PetscInt k = zs; k < zs + nzl; ++k)
     for (PetscInt j = ys; j < ys + ny; ++j)
-      for (PetscInt i = xs; i < xs + nx; ++i, ++n) a[n] = -75.0 + (std::abs(k - 80 - 5 * i - 3 * j) < 4 ? 100.0 : 0.0);
+      for (PetscInt i = xs; i < xs + nx; ++i, ++n)
+        a[n] = -75.0 + (std::abs(k - 80 - 5 * i - 3 * j) < 4 ? 100.0 : 0.0);
 }
 
 double diffusion_difference(MonodomainParameters::Solver solver, MonodomainParameters::Mass mass) {
@@ -71,14 +72,17 @@ double diffusion_difference(MonodomainParameters::Solver solver, MonodomainParam
 }  // namespace
 
 TEST_CASE("fiber split along z: diffusion agrees with one rank (thomas, partition method)", "[fiber][mpi]") {
-  CHECK(diffusion_difference(MonodomainParameters::Solver::thomas, MonodomainParameters::Mass::lumped) < 1e-11);
-  CHECK(diffusion_difference(MonodomainParameters::Solver::thomas, MonodomainParameters::Mass::consistent) < 1e-11);
+  CHECK(diffusion_difference(MonodomainParameters::Solver::thomas, MonodomainParameters::Mass::lumped) <
+        1e-11);
+  CHECK(diffusion_difference(MonodomainParameters::Solver::thomas, MonodomainParameters::Mass::consistent) <
+        1e-11);
 }
 
 TEST_CASE("fiber split along z: diffusion agrees with one rank (petsc_cg)", "[fiber][mpi]") {
   // Block Jacobi is not exact across the cut: CG stops at rtol 1e-12 of a residual of norm
   // ~30 (75 mV x h x sqrt(nodes)), ~3e-11, i.e. errors ~1e-9 per step (|A^-1| ~ 1/h).
-  CHECK(diffusion_difference(MonodomainParameters::Solver::petsc_cg, MonodomainParameters::Mass::lumped) < 1e-7);
+  CHECK(diffusion_difference(MonodomainParameters::Solver::petsc_cg, MonodomainParameters::Mass::lumped) <
+        1e-7);
 }
 
 TEST_CASE("fiber split along z: a propagating action potential agrees with one rank", "[fiber][mpi]") {

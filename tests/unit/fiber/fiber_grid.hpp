@@ -12,10 +12,12 @@ namespace muscle_emg::test {
 
 using Position = std::function<std::array<double, 3>(PetscInt i, PetscInt j, PetscInt k)>;
 
-inline PetscDm fiber_grid(MPI_Comm comm, PetscInt fx, PetscInt fy, PetscInt nz, int pz, const Position& position) {
+inline PetscDm fiber_grid(MPI_Comm comm, PetscInt fx, PetscInt fy, PetscInt nz, int pz,
+                          const Position& position) {
   PetscDm dm;
-  MUSCLE_EMG_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_STAR, fx,
-                                fy, nz, PETSC_DECIDE, PETSC_DECIDE, pz, 1, 1, nullptr, nullptr, nullptr, dm.out()));
+  MUSCLE_EMG_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_STAR,
+                                fx, fy, nz, PETSC_DECIDE, PETSC_DECIDE, pz, 1, 1, nullptr, nullptr, nullptr,
+                                dm.out()));
   MUSCLE_EMG_PETSC(DMSetUp(dm));
   MUSCLE_EMG_PETSC(DMDASetUniformCoordinates(dm, 0, 1, 0, 1, 0, 1));
   Vec c = nullptr;
@@ -37,9 +39,11 @@ inline PetscDm fiber_grid(MPI_Comm comm, PetscInt fx, PetscInt fy, PetscInt nz, 
 }
 
 // Straight fibers along z, spacing h, 0.1 cm apart across.
-inline PetscDm straight_fibers(MPI_Comm comm, PetscInt fx, PetscInt fy, PetscInt nz, double h, int pz = PETSC_DECIDE) {
+inline PetscDm straight_fibers(MPI_Comm comm, PetscInt fx, PetscInt fy, PetscInt nz, double h,
+                               int pz = PETSC_DECIDE) {
   return fiber_grid(comm, fx, fy, nz, pz, [h](PetscInt i, PetscInt j, PetscInt k) {
-    return std::array<double, 3>{0.1 * static_cast<double>(i), 0.1 * static_cast<double>(j), h * static_cast<double>(k)};
+    return std::array<double, 3>{0.1 * static_cast<double>(i), 0.1 * static_cast<double>(j),
+                                 h * static_cast<double>(k)};
   });
 }
 

@@ -15,7 +15,8 @@ namespace {
 
 constexpr double length = 1.0, x0 = 0.5, t0 = 0.08, end_time = 0.2;  // [cm], [cm], [ms], [ms]
 
-MonodomainParameters heat(double theta, MonodomainParameters::Mass mass, MonodomainParameters::Solver solver) {
+MonodomainParameters heat(double theta, MonodomainParameters::Mass mass,
+                          MonodomainParameters::Solver solver) {
   MonodomainParameters p;
   p.theta = theta;
   p.mass = mass;
@@ -61,11 +62,14 @@ std::vector<double> uniform_arc(PetscInt nz) {
 }
 
 double straight_error(PetscInt elements, double dt, const MonodomainParameters& p, PetscInt fibers = 1) {
-  PetscDm dm = test::straight_fibers(PETSC_COMM_WORLD, fibers, 1, elements + 1, length / static_cast<double>(elements));
+  PetscDm dm = test::straight_fibers(PETSC_COMM_WORLD, fibers, 1, elements + 1,
+                                     length / static_cast<double>(elements));
   return heat_error(dm, p, dt, uniform_arc(elements + 1));
 }
 
-double order(double coarse, double fine, double ratio = 2.0) { return std::log(coarse / fine) / std::log(ratio); }
+double order(double coarse, double fine, double ratio = 2.0) {
+  return std::log(coarse / fine) / std::log(ratio);
+}
 
 }  // namespace
 
@@ -73,7 +77,8 @@ TEST_CASE("diffusion: Crank-Nicolson is 2nd order in space against the Gaussian"
   for (auto mass : {MonodomainParameters::Mass::lumped, MonodomainParameters::Mass::consistent}) {
     const auto p = heat(0.5, mass, MonodomainParameters::Solver::thomas);
     const double dt = 1e-4;  // time error ~1e-8, far below the space errors
-    const double e1 = straight_error(50, dt, p), e2 = straight_error(100, dt, p), e3 = straight_error(200, dt, p);
+    const double e1 = straight_error(50, dt, p), e2 = straight_error(100, dt, p),
+                 e3 = straight_error(200, dt, p);
     INFO("errors " << e1 << " " << e2 << " " << e3);
     CHECK(e1 < 2e-2);
     CHECK(order(e1, e2) > 1.9);
@@ -85,8 +90,10 @@ TEST_CASE("diffusion: Crank-Nicolson 2nd and implicit Euler 1st order in time", 
   const auto cn = heat(0.5, MonodomainParameters::Mass::lumped, MonodomainParameters::Solver::thomas);
   const auto ie = heat(1.0, MonodomainParameters::Mass::lumped, MonodomainParameters::Solver::thomas);
   const PetscInt fine = 2000;  // space error ~1e-7
-  const double c1 = straight_error(fine, 0.04, cn), c2 = straight_error(fine, 0.02, cn), c3 = straight_error(fine, 0.01, cn);
-  const double i1 = straight_error(fine, 0.02, ie), i2 = straight_error(fine, 0.01, ie), i3 = straight_error(fine, 0.005, ie);
+  const double c1 = straight_error(fine, 0.04, cn), c2 = straight_error(fine, 0.02, cn),
+               c3 = straight_error(fine, 0.01, cn);
+  const double i1 = straight_error(fine, 0.02, ie), i2 = straight_error(fine, 0.01, ie),
+               i3 = straight_error(fine, 0.005, ie);
   INFO("CN " << c1 << " " << c2 << " " << c3 << ", IE " << i1 << " " << i2 << " " << i3);
   CHECK(order(c1, c2) > 1.9);
   CHECK(order(c2, c3) > 1.9);
@@ -105,12 +112,15 @@ TEST_CASE("diffusion: curved fibers with graded elements use the real arc length
       const double q = static_cast<double>(k) / static_cast<double>(elements);
       arc[k] = length * (q + 0.15 * std::sin(2 * M_PI * q) / (2 * M_PI));
     }
-    PetscDm dm = test::fiber_grid(PETSC_COMM_WORLD, 2, 1, elements + 1, PETSC_DECIDE, [&](PetscInt i, PetscInt, PetscInt k) {
-      const double phi = arc[k] / speed;  // helix parameter
-      return std::array<double, 3>{radius * std::cos(phi) + static_cast<double>(i), radius * std::sin(phi), pitch * phi};
-    });
+    PetscDm dm = test::fiber_grid(
+        PETSC_COMM_WORLD, 2, 1, elements + 1, PETSC_DECIDE, [&](PetscInt i, PetscInt, PetscInt k) {
+          const double phi = arc[k] / speed;  // helix parameter
+          return std::array<double, 3>{radius * std::cos(phi) + static_cast<double>(i),
+                                       radius * std::sin(phi), pitch * phi};
+        });
     // The polyline's lengths are chords: their sums converge to the arc length at O(h^2) too.
-    return heat_error(dm, heat(0.5, MonodomainParameters::Mass::lumped, MonodomainParameters::Solver::thomas), 1e-4, arc);
+    return heat_error(dm, heat(0.5, MonodomainParameters::Mass::lumped, MonodomainParameters::Solver::thomas),
+                      1e-4, arc);
   };
   const double e1 = run(50), e2 = run(100), e3 = run(200);
   INFO("errors " << e1 << " " << e2 << " " << e3);

@@ -24,8 +24,8 @@ struct Fiber {
 };
 
 // One straight fiber of `elements` elements of length h [cm], stimulated by `stimulus`.
-Fiber make_fiber(PetscInt elements, double h, const HodgkinHuxleyParameters& cell, const MonodomainParameters& d,
-                 const SplittingParameters& s, const StimulusSpec& stimulus) {
+Fiber make_fiber(PetscInt elements, double h, const HodgkinHuxleyParameters& cell,
+                 const MonodomainParameters& d, const SplittingParameters& s, const StimulusSpec& stimulus) {
   Fiber f;
   f.dm = test::straight_fibers(PETSC_COMM_SELF, 1, 1, elements + 1, h, 1);
   f.stimulation = std::make_unique<Stimulation>(GridBox{0, 0, 0, 1, 1, elements + 1});
@@ -91,13 +91,14 @@ TEST_CASE("full fiber: Godunov splitting converges with order 1 in dt", "[fiber]
   CHECK(p < 1.3);
 }
 
-TEST_CASE("full fiber: Hodgkin and Huxley's propagated action potential, 18.8 m/s", "[fiber][splitting][validation]") {
+TEST_CASE("full fiber: Hodgkin and Huxley's propagated action potential, 18.8 m/s",
+          "[fiber][splitting][validation]") {
   // Squid giant axon: radius a = 238 um, so Am = 2/a; sigma = 1/(35.4 Ohm cm); 18.5 degC.
   HodgkinHuxleyParameters cell;
   cell.temperature = 18.5;
   MonodomainParameters axon;
-  axon.conductivity = 1000.0 / 35.4;         // [mS/cm]
-  axon.surface_to_volume = 2.0 / 0.0238;     // [1/cm]
+  axon.conductivity = 1000.0 / 35.4;      // [mS/cm]
+  axon.surface_to_volume = 2.0 / 0.0238;  // [1/cm]
   // The conduction velocity: the times t1, t2 when Vm first crosses -25 mV (upstroke, 50 mV
   // above rest) at x1 = 2 cm and x2 = 4 cm of a 6 cm axon stimulated at its left end, each time
   // linearly interpolated between splitting steps; CV = (x2 - x1) / (t2 - t1). Far from the
@@ -159,7 +160,9 @@ TEST_CASE("full fiber: step combinations that do not divide are located input er
   INFO(bad_1d);
   CHECK(bad_1d.find("steps.yaml:2:") != std::string::npos);
   CHECK(bad_1d.find("fiber.dt_1d") != std::string::npos);
-  CHECK(input_error("fiber:\n  splitting: godunov\n  dt_0d: 1.5 us\n  dt_splitting: 4.5 us\n  dt_1d: 1.5 us\n").empty());
+  CHECK(
+      input_error("fiber:\n  splitting: godunov\n  dt_0d: 1.5 us\n  dt_splitting: 4.5 us\n  dt_1d: 1.5 us\n")
+          .empty());
   CHECK(input_error("fiber:\n  dt_0d: 1.5 us\n  dt_1d: 1 us\n  dt_splitting: 3 us\n").empty());
 }
 

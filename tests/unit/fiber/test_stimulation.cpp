@@ -7,7 +7,8 @@
 
 using namespace muscle_emg;
 
-TEST_CASE("stimulation: a pulse gives each step its mean current, so the charge is exact", "[fiber][stimulation]") {
+TEST_CASE("stimulation: a pulse gives each step its mean current, so the charge is exact",
+          "[fiber][stimulation]") {
   Stimulation s(GridBox{2, 0, 10, 3, 2, 5});  // fibers i 2..4, j 0..1, nodes 10..14
   const int pulse = s.add_protocol({StimulusProtocol::Kind::current, 100.0, 0.25});
   CHECK_FALSE(s.schedule(1, 0, 12, 0.1, pulse));  // not owned
@@ -46,7 +47,8 @@ TEST_CASE("stimulation: scenario records, all fibers at the innervation zone", "
   ParameterRegistry r;
   StimuliParameters::declare(r);
   const Scenario sc = Scenario::from_text(
-      "fiber:\n  stimuli:\n    - {times: [1 ms, 2 ms], nodes: 3}\n    - {fibers: [1, 0], times: [0.5 ms], kind: clamp}\n",
+      "fiber:\n  stimuli:\n    - {times: [1 ms, 2 ms], nodes: 3}\n    - {fibers: [1, 0], times: [0.5 ms], "
+      "kind: clamp}\n",
       "s.yaml", {}, r);
   const StimuliParameters p = StimuliParameters::from(sc, 2, 2);
   REQUIRE(p.stimuli.size() == 2);
@@ -60,7 +62,9 @@ TEST_CASE("stimulation: scenario records, all fibers at the innervation zone", "
   REQUIRE(s.current(1.0, 1.01, i_stim.data()));
   for (PetscInt k = 0; k < 11; ++k) CHECK(i_stim[4 * k] == (k >= 4 && k <= 6 ? 400.0 : 0.0));
   try {
-    StimuliParameters::from(Scenario::from_text("fiber:\n  stimuli:\n    - {fibers: [5, 0], times: [1]}\n", "s.yaml", {}, r), 2, 2);
+    StimuliParameters::from(
+        Scenario::from_text("fiber:\n  stimuli:\n    - {fibers: [5, 0], times: [1]}\n", "s.yaml", {}, r), 2,
+        2);
     FAIL("a fiber outside the grid must be rejected");
   } catch (const InputError& e) {
     CHECK(std::string(e.what()).find("fiber.stimuli[0].fibers") != std::string::npos);
