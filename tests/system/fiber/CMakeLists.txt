@@ -1,0 +1,3 @@
+# The fiber solve's failures end to end: located step errors (exit 2), blow-up report (exit 1).
+add_test(NAME system:fiber_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_fiber_errors.sh $<TARGET_FILE:muscle-emg>
+         ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work)
