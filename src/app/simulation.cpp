@@ -272,6 +272,11 @@ void Simulation::run() {
                      {"1D", m.fiber_grid_nodes()}, {"3D", m.volume_nodes()}};
   summary["phase_seconds"] = phase_summary(timer, comm_);
   summary["peak_memory_bytes"] = reduce_stats(peak_memory_bytes(), comm_);
+  const bool cg = fiber_parameters_.diffusion.solver == MonodomainParameters::Solver::petsc_cg;
+  summary["fiber"] = {{"solver", cg ? "petsc_cg" : "thomas"},
+                      {"splitting_steps", fibers->steps()},
+                      {"iterations_last_1d_solve", fibers->diffusion().last_iterations()},
+                      {"bytes_per_node", fibers->bytes_per_node()}};
   write_json(dir + "/summary.json", summary, comm_);
   for (const auto& [phase, stats] : summary["phase_seconds"].items()) {
     log.info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));
