@@ -14,7 +14,7 @@
 /// oscillations after sharp stimuli). M is the lumped mass matrix by default: the 0D reaction of
 /// the splitting acts node by node, which is exactly the lumped-mass form of the reaction term,
 /// and M_L + theta dt c K is an M-matrix, so the step keeps a discrete maximum principle; the
-/// consistent mass matrix violates it when dt < h^2 / (6 c) (0.002 ms at h = 100 um), i.e. at
+/// consistent mass matrix violates it when dt < h^2 / (6 theta c) (0.004 ms for CN at h = 100 um), i.e. at
 /// the paper's steps. Both are 2nd order in space.
 ///
 /// One system per step for all fibers of the rank: the matrix is block diagonal with one
