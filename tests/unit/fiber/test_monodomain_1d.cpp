@@ -151,3 +151,32 @@ TEST_CASE("diffusion: thomas and petsc_cg agree, petsc_cg converges in one itera
   MUSCLE_EMG_PETSC(VecNorm(vb, NORM_INFINITY, &diff));
   CHECK(diff < 1e-10);
 }
+
+TEST_CASE("diffusion: the lumped mass keeps a maximum principle at the paper's step, consistent does not",
+          "[fiber][diffusion]") {
+  // A sharp front (-75 mV | +25 mV) on 100 um elements, CN at dt = 1 us < h^2 / (6 theta c):
+  // lumped: every value stays in [-75, 25]; consistent: M + theta dt c K has positive
+  // off-diagonals, so its inverse has negative entries and the front undershoots.
+  auto range_after = [](MonodomainParameters::Mass mass) {
+    PetscDm dm = test::straight_fibers(PETSC_COMM_WORLD, 1, 1, 101, 0.01);
+    Monodomain1D solver(dm, heat(0.5, mass, MonodomainParameters::Solver::thomas), 1.0, 0.001);
+    PetscVec v;
+    MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, v.out()));
+    {
+      VecWriteView w(v);
+      for (PetscInt k = 0; k < w.size(); ++k) w[k] = k < 50 ? -75.0 : 25.0;
+    }
+    solver.step(v);
+    PetscReal lo = 0, hi = 0;
+    MUSCLE_EMG_PETSC(VecMin(v, nullptr, &lo));
+    MUSCLE_EMG_PETSC(VecMax(v, nullptr, &hi));
+    return std::array<double, 2>{lo, hi};
+  };
+  const auto lumped = range_after(MonodomainParameters::Mass::lumped);
+  const auto consistent = range_after(MonodomainParameters::Mass::consistent);
+  INFO("lumped [" << lumped[0] << ", " << lumped[1] << "], consistent [" << consistent[0] << ", "
+                  << consistent[1] << "]");
+  CHECK(lumped[0] >= -75.0 - 1e-12);
+  CHECK(lumped[1] <= 25.0 + 1e-12);
+  CHECK(consistent[0] < -75.0 - 1e-3);
+}
