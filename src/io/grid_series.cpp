@@ -77,6 +77,7 @@ GridSeries::GridSeries(const std::string& directory, const std::string& name, DM
 GridSeries::~GridSeries() {
   try {
     file_->write_replicated("/time", times_, {static_cast<std::int64_t>(times_.size())});
+    publish();
   } catch (...) {
     // Destructors do not throw; the steps themselves are already on disk.
   }
@@ -103,7 +104,14 @@ void GridSeries::write_step(double time, const std::vector<Field>& fields) {
   MUSCLE_EMG_VERIFY(times_.empty() || names == step_fields_, "output fields changed between steps");
   step_fields_ = names;
   times_.push_back(time);
+  // A flush is an MPI file sync: costly when taken every step. Flush every few steps (and at
+  // the end), and list in the XDMF only steps already on disk.
+  if (times_.size() % flush_every == 0) publish();
+}
+
+void GridSeries::publish() {
   file_->flush();
+  published_ = times_.size();
   write_xdmf();
 }
 
@@ -128,7 +136,7 @@ void GridSeries::write_xdmf() const {
     x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
       << "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n <Domain>\n"
       << "  <Grid Name=\"" << name_ << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t s = 0; s < times_.size(); ++s) {
+    for (std::size_t s = 0; s < published_; ++s) {
       x << "   <Grid Name=\"" << name_ << "_" << s << "\" GridType=\"Uniform\">\n"
         << "    <Time Value=\"" << times_[s] << "\"/>\n";
       if (topology_ == Topology::fibers) {

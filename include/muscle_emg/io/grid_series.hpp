@@ -45,7 +45,10 @@ class GridSeries {
   /// elements (those whose lowest-index node it owns, in local order), `components` each.
   void write_cell_field(const std::string& name, const std::vector<double>& values, int components);
 
-  /// Collective. Writes one output step at `time` [ms] and rewrites the XDMF.
+  /// Steps between flushes of the HDF5 file (each an MPI file sync) and XDMF rewrites.
+  static constexpr std::size_t flush_every = 10;
+
+  /// Collective. Writes one output step at `time` [ms].
   void write_step(double time, const std::vector<Field>& fields);
 
   std::size_t steps() const { return times_.size(); }
@@ -55,6 +58,7 @@ class GridSeries {
 
  private:
   void write_xdmf() const;
+  void publish();  // collective: flush, then list the steps on disk in the XDMF
 
   std::string directory_, name_;
   DM dm_;
@@ -66,6 +70,7 @@ class GridSeries {
   GridBox box_;
   GridBox element_box_;
   std::vector<double> times_;
+  std::size_t published_ = 0;
   std::vector<std::pair<std::string, int>> step_fields_;  // name, components
   std::vector<std::pair<std::string, int>> cell_fields_;
 };
