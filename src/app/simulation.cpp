@@ -31,6 +31,7 @@ void RunParameters::declare(ParameterRegistry& r) {
   r.string("output.directory", std::string("output"), "Output directory (the command line's --output wins).");
   r.boolean("output.fibers", true, "Write fibers.h5/.xdmf (node fields on every fiber).");
   r.boolean("output.volume", true, "Write volume.h5/.xdmf (node fields on the 3D mesh).");
+  r.boolean("output.gates", false, "Write the gating states m, h, n into fibers.h5 beside Vm.");
 }
 
 RunParameters RunParameters::from(const ScenarioView& s) {
@@ -40,7 +41,18 @@ RunParameters RunParameters::from(const ScenarioView& s) {
   p.directory = s.string("output.directory");
   p.write_fibers = s.boolean("output.fibers");
   p.write_volume = s.boolean("output.volume");
+  p.write_gates = s.boolean("output.gates");
   if (p.directory.empty()) s.fail("output.directory", "empty directory name", "a path");
+  return p;
+}
+
+FiberModelParameters FiberModelParameters::from(const ScenarioView& s, const MeshParameters& mesh) {
+  FiberModelParameters p;
+  p.cell = HodgkinHuxleyParameters::from(s);
+  p.diffusion = MonodomainParameters::from(s);
+  p.splitting = SplittingParameters::from(s);
+  p.stimuli = StimuliParameters::from(s, mesh.fibers_x, mesh.fibers_y);
+  p.probes = ProbeParameters::from(s, mesh.fibers_x, mesh.fibers_y);
   return p;
 }
 
@@ -116,6 +128,7 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
       scenario_(Scenario::from_file(command_line.scenario_file, command_line.overrides, scenario_registry())),
       mesh_parameters_(MeshParameters::from(scenario_)),
       run_parameters_(RunParameters::from(scenario_)),
+      fiber_parameters_(FiberModelParameters::from(scenario_, mesh_parameters_)),
       volume_parameters_(VolumeParameters::from(scenario_)),
       electrode_parameters_(ElectrodeParameters::from(scenario_)) {
   MPI_Comm_size(comm, &ranks_);
@@ -186,22 +199,17 @@ void Simulation::run() {
     log.info("decomposition " + mesh->decomposition().text());
   }
 
-  // Until the physics lands, an analytic pattern on the fibers exercises the 3D solve and the
-  // writers: a pulse leaving the fibers' middle towards both ends at 4 m/s,
-  // Vm = -75 + 100 exp(-((|z - L/2| - v t)/w)^2).
-  const double L = mesh_parameters_.geometry.length;
-  auto pattern = [L](double z, double t) {
-    const double v = 0.4, w = 0.05 * L;  // [cm/ms], [cm]
-    const double d = (std::abs(z - 0.5 * L) - v * t) / w;
-    return -75.0 + 100.0 * std::exp(-d * d);
-  };
-  auto fill = [&](DM dm, Vec target, double t) {
-    Vec coordinates = nullptr;
-    MUSCLE_EMG_PETSC(DMGetCoordinates(dm, &coordinates));
-    VecReadView c(coordinates);
-    VecWriteView v(target);
-    for (PetscInt n = 0; n < v.size(); ++n) v[n] = pattern(c[3 * n + 2], t);
-  };
+  // The fibers: stimuli scheduled on each rank's own nodes, all nodes at rest at t = 0.
+  std::unique_ptr<Stimulation> stimulation;
+  std::unique_ptr<OperatorSplitting> fibers;
+  {
+    auto scope = timer.scope("init");
+    stimulation = std::make_unique<Stimulation>(mesh->fiber_box());
+    stimulation->schedule(fiber_parameters_.stimuli, mesh->sizes().fiber_nodes);
+    fibers = std::make_unique<OperatorSplitting>(mesh->fiber_dm(), fiber_parameters_.cell, fiber_parameters_.diffusion,
+                                                 fiber_parameters_.splitting, *stimulation, &timer);
+  }
+  FiberProbes probes(fiber_parameters_.probes, mesh->fiber_dm());
 
   std::unique_ptr<EmgPhase> emg;
   {
@@ -211,8 +219,6 @@ void Simulation::run() {
                          emg->flow.iterations(), emg->electrodes.size(), volume_parameters_.dt));
   }
   std::unique_ptr<GridSeries> fibers_out, volume_out;
-  PetscVec fiber_vm;
-  MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh->fiber_dm(), fiber_vm.out()));
   {
     auto scope = timer.scope("output");
     if (run_parameters_.write_fibers) {
@@ -229,32 +235,63 @@ void Simulation::run() {
       volume_out->write_cell_field("fiber_direction", emg->flow.directions_flat(), 3);
     }
   }
+  long written = 0;
+  auto write = [&](double t) {
+    auto scope = timer.scope("output");
+    if (fibers_out) {
+      std::vector<GridSeries::Field> fields{{"Vm", fibers->vm(), 1}};
+      if (run_parameters_.write_gates) {
+        for (int g = 1; g <= 3; ++g) fields.push_back({std::string(1, "Vmhn"[g]), fibers->state(g), 1});
+      }
+      fibers_out->write_step(t, fields);
+    }
+    // The 3D fields of the latest phi_e solve (and the Vm projected for it).
+    if (volume_out) volume_out->write_step(t, {{"Vm", emg->volume_vm, 1}, {"phi_e", emg->potential.phi_e(), 1}});
+    if (++written % 10 == 0) emg->emg.flush();  // as GridSeries: an MPI file sync is dear
+  };
+  auto solve_phi_e = [&](double t) {
+    fibers->check_blowup();  // a NaN Vm would fail the 3D solve and hide the fiber's own message
+    auto scope = timer.scope("3D");
+    emg->solve_phi_e(fibers->vm(), t);
+  };
 
-  // Events on one time axis: a 3D solve every volume.dt, output every output.interval
-  // (volume.h5 carries the latest phi_e and the Vm projected for it).
-  const double end = run_parameters_.end_time, dt3 = volume_parameters_.dt, dto = run_parameters_.output_interval;
-  const double eps = 1e-9 * std::min(dt3, dto);
-  long solves = 0, outputs = 0;
-  for (;;) {
-    const double t3 = solves * dt3, to = outputs * dto;
-    const double t = std::min(t3 <= end + eps ? t3 : INFINITY, to <= end + eps ? to : INFINITY);
-    if (!std::isfinite(t)) break;
-    fill(mesh->fiber_dm(), fiber_vm, t);  // stands in for the fiber solve up to t
-    if (std::abs(t - t3) <= eps) {
-      auto scope = timer.scope("3D");
-      emg->solve_phi_e(fiber_vm, t);
-      ++solves;
+  // The time loop, one splitting step at a time: stimulate, react (0D), diffuse (1D); solve
+  // phi_e (3D) and sample the electrodes every volume.dt; write every output interval.
+  const double dt = fiber_parameters_.splitting.dt_splitting;
+  // Output times, 3D solve times and the end fall on the nearest splitting step (the end on
+  // the next one), each written with its true time.
+  const auto steps = static_cast<long>(std::ceil(run_parameters_.end_time / dt - 1e-9));
+  auto output_step = [&](long k) { return std::llround(static_cast<double>(k) * run_parameters_.output_interval / dt); };
+  auto solve_step = [&](long k) { return std::llround(static_cast<double>(k) * volume_parameters_.dt / dt); };
+  long outputs = 1, solves = 1;
+  log.info(fmt::format("fibers: {} splitting, dt_0D {:g} us, dt_1D {:g} us, dt {:g} us, {} steps",
+                       fiber_parameters_.splitting.scheme == SplittingParameters::Scheme::strang ? "Strang" : "Godunov",
+                       1e3 * fiber_parameters_.splitting.dt_0d, 1e3 * fiber_parameters_.splitting.dt_1d, 1e3 * dt, steps));
+  probes.record(0.0, fibers->vm());
+  try {
+    solve_phi_e(0.0);
+    write(0.0);
+    for (long n = 1; n <= steps; ++n) {
+      fibers->step();  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
+      probes.record(fibers->time(), fibers->vm());
+      if (n >= solve_step(solves)) {
+        solve_phi_e(fibers->time());
+        while (solve_step(solves) <= n) ++solves;
+      }
+      if (n >= output_step(outputs) || n == steps) {
+        write(fibers->time());
+        if (outputs % 10 == 0) log.info(fmt::format("t = {:g} ms", fibers->time()));
+        while (output_step(outputs) <= n) ++outputs;
+      }
     }
-    if (std::abs(t - to) <= eps) {
-      auto scope = timer.scope("output");
-      if (fibers_out) fibers_out->write_step(t, {{"Vm", fiber_vm, 1}});
-      if (volume_out) volume_out->write_step(t, {{"Vm", emg->volume_vm, 1}, {"phi_e", emg->potential.phi_e(), 1}});
-      emg->emg.flush();
-      ++outputs;
-    }
+    fibers->check_blowup();
+  } catch (const RuntimeError&) {
+    probes.write(dir, comm_);  // the traces up to a blow-up are what its user needs
+    throw;
   }
   {
     auto scope = timer.scope("output");
+    probes.write(dir, comm_);
     fibers_out.reset();
     volume_out.reset();
     emg->emg.close();
@@ -278,6 +315,11 @@ void Simulation::run() {
                                                         static_cast<double>(emg->potential.solves())
                                                   : 0.0}}}};
   summary["peak_memory_bytes"] = reduce_stats(peak_memory_bytes(), comm_);
+  const bool cg = fiber_parameters_.diffusion.solver == MonodomainParameters::Solver::petsc_cg;
+  summary["fiber"] = {{"solver", cg ? "petsc_cg" : "thomas"},
+                      {"splitting_steps", fibers->steps()},
+                      {"iterations_last_1d_solve", fibers->diffusion().last_iterations()},
+                      {"bytes_per_node", fibers->bytes_per_node()}};
   write_json(dir + "/summary.json", summary, comm_);
   for (const auto& [phase, stats] : summary["phase_seconds"].items()) {
     log.info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));

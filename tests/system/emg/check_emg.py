@@ -1,6 +1,6 @@
 """check_emg.py DIR: emg.h5 of the demo scenario (cuboid 0.3 x 0.3 x 2 cm, 2 mm fat, a needle
 at (0.05, 0.05, 1.3) cm, an 8 x 3 grid of 2 mm on y+ centred at z = 1 cm) is consistent:
-times every volume.dt, the grid datasets slice /phi_e, bipolar = row differences, positions
+times every volume.dt (on the nearest fiber step), the grid datasets slice /phi_e, bipolar = row differences, positions
 where the scenario puts them, and each electrode's phi_e equals phi_e of volume.h5 (same
 times) interpolated trilinearly at its position by this script (the cuboid mesh is a tensor
 grid, so the interpolation needs no element search).
@@ -27,7 +27,11 @@ with h5py.File(os.path.join(run, "emg.h5"), "r") as f:
     kind, row, col = f["electrodes/grid"][()], f["electrodes/row"][()], f["electrodes/column"][()]
     assert f.attrs["needle_names"].decode() == "tip" and f.attrs["grid_faces"].decode() == "y+"
 
-assert np.allclose(t, np.arange(0.0, end + 0.5 * dt, dt)), t
+# 3D solves fall on the nearest fiber splitting step.
+step = sc["fiber"]["dt_splitting"]
+expected_t = np.round(np.arange(0.0, end + 0.5 * dt, dt) / step) * step
+expected_t = expected_t[expected_t <= end + step]
+assert np.allclose(t, expected_t, rtol=0, atol=1e-9), (t, expected_t)
 E = 1 + R * C
 assert phi.shape == (len(t), E) and pos.shape == (E, 3)
 assert list(kind) == [-1] + [0] * (R * C) and row[0] == -1 and list(row[1:]) == [n // C for n in range(R * C)]
