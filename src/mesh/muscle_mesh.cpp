@@ -275,47 +275,45 @@ void MuscleMesh::locate_fiber_node(PetscInt i, PetscInt j, PetscInt k, PetscInt 
   ref[2] = static_cast<double>(k - sz * ez) / sz;
 }
 
-void MuscleMesh::set_fiber_coordinates() {
-  MUSCLE_EMG_PETSC(DMDASetUniformCoordinates(fiber_dm_, 0, 1, 0, 1, 0, 1));
+namespace {
+
+// Sets the coordinates of every owned node of `dm` (box `b`) to position(i, j, k) [cm].
+template <typename Position>
+void set_coordinates(DM dm, const GridBox& b, Position position) {
+  MUSCLE_EMG_PETSC(DMDASetUniformCoordinates(dm, 0, 1, 0, 1, 0, 1));
   Vec coordinates = nullptr;
-  MUSCLE_EMG_PETSC(DMGetCoordinates(fiber_dm_, &coordinates));
+  MUSCLE_EMG_PETSC(DMGetCoordinates(dm, &coordinates));
   {
     VecWriteView c(coordinates);
-    const GridBox& b = fiber_box_;
-    const double hx = 2.0 / static_cast<double>(sizes_.fibers_x - 1);
-    const double hy = 2.0 / static_cast<double>(sizes_.fibers_y - 1);
-    const double hz = parameters_.geometry.length / static_cast<double>(sizes_.fiber_nodes - 1);
     PetscInt n = 0;
     for (PetscInt k = b.zs; k < b.zs + b.nz; ++k)
       for (PetscInt j = b.ys; j < b.ys + b.ny; ++j)
         for (PetscInt i = b.xs; i < b.xs + b.nx; ++i, ++n) {
-          const Point3 p = geometry_.muscle_point(-1.0 + hx * i, -1.0 + hy * j, hz * k);
+          const Point3 p = position(i, j, k);
           for (int d = 0; d < 3; ++d) c[3 * n + d] = p[d];
         }
   }
-  MUSCLE_EMG_PETSC(DMSetCoordinates(fiber_dm_, coordinates));
+  MUSCLE_EMG_PETSC(DMSetCoordinates(dm, coordinates));  // invalidates the cached local copy
+}
+
+}  // namespace
+
+void MuscleMesh::set_fiber_coordinates() {
+  const double hx = 2.0 / static_cast<double>(sizes_.fibers_x - 1);
+  const double hy = 2.0 / static_cast<double>(sizes_.fibers_y - 1);
+  const double hz = parameters_.geometry.length / static_cast<double>(sizes_.fiber_nodes - 1);
+  set_coordinates(fiber_dm_, fiber_box_, [&](PetscInt i, PetscInt j, PetscInt k) {
+    return geometry_.muscle_point(-1.0 + hx * i, -1.0 + hy * j, hz * k);
+  });
 }
 
 void MuscleMesh::set_volume_coordinates() {
-  MUSCLE_EMG_PETSC(DMDASetUniformCoordinates(volume_dm_, 0, 1, 0, 1, 0, 1));
-  Vec coordinates = nullptr;
-  MUSCLE_EMG_PETSC(DMGetCoordinates(volume_dm_, &coordinates));
-  {
-    VecWriteView c(coordinates);
-    const GridBox& b = volume_box_;
-    const double hz = parameters_.geometry.length / static_cast<double>(sizes_.elements_z);
-    PetscInt n = 0;
-    for (PetscInt k = b.zs; k < b.zs + b.nz; ++k)
-      for (PetscInt j = b.ys; j < b.ys + b.ny; ++j) {
-        const auto ay = volume_axis(j, sizes_.elements_y);
-        for (PetscInt i = b.xs; i < b.xs + b.nx; ++i, ++n) {
-          const auto ax = volume_axis(i, sizes_.elements_x);
-          const Point3 p = geometry_.layer_point(ax[0], ay[0], ax[1], ay[1], ax[2], ay[2], hz * k);
-          for (int d = 0; d < 3; ++d) c[3 * n + d] = p[d];
-        }
-      }
-  }
-  MUSCLE_EMG_PETSC(DMSetCoordinates(volume_dm_, coordinates));
+  const double hz = parameters_.geometry.length / static_cast<double>(sizes_.elements_z);
+  set_coordinates(volume_dm_, volume_box_, [&](PetscInt i, PetscInt j, PetscInt k) {
+    const auto ax = volume_axis(i, sizes_.elements_x);
+    const auto ay = volume_axis(j, sizes_.elements_y);
+    return geometry_.layer_point(ax[0], ay[0], ax[1], ay[1], ax[2], ay[2], hz * k);
+  });
 }
 
 }  // namespace muscle_emg
