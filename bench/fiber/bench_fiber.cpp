@@ -7,6 +7,8 @@
 //   bench_fiber cv H DT0 DT1 DTS     conduction velocity [m/s] of one fiber (4 cm, elements of H cm,
 //                                    stimulated at its left end; Vm crossing -25 mV at 1.5 and 3 cm)
 //   bench_fiber run DT0 DT1 DTS MS   wall seconds per simulated ms on 10 fibers x 1481 nodes
+//   mpirun -n P bench_fiber split    the 1D CN step on 10 fibers x 1481 nodes split along z over
+//                                    P ranks (thomas: partition method; petsc_cg), per step
 // Steps in ms. Model defaults: Am 500 1/cm, Cm 1, sigma_eff 3.828 mS/cm, 6.3 degC, h 100 um.
 #include <petscsys.h>
 
@@ -218,6 +220,37 @@ int main(int argc, char** argv) {
       f.solver->advance_to(ms);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::printf("wall_per_ms %.6f\n", wall / f.solver->time());
+    } else if (mode == "split") {
+      int ranks = 1, rank = 0;
+      MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+      MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+      PetscDm dm = test::straight_fibers(PETSC_COMM_WORLD, fibers, 1, nodes, h, ranks);
+      for (auto solver : {MonodomainParameters::Solver::thomas, MonodomainParameters::Solver::petsc_cg}) {
+        MonodomainParameters p;
+        p.solver = solver;
+        Monodomain1D d(dm, p, 1.0, 0.001);
+        PetscVec v;
+        MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, v.out()));
+        MUSCLE_EMG_PETSC(VecSet(v, -75.0));
+        MUSCLE_EMG_PETSC(VecSetValue(v, 7400, 25.0, INSERT_VALUES));
+        MUSCLE_EMG_PETSC(VecAssemblyBegin(v));
+        MUSCLE_EMG_PETSC(VecAssemblyEnd(v));
+        // A fixed number of steps on every rank (the steps are collective), best of 3.
+        double t = 1e30;
+        for (int round = 0; round < 3; ++round) {
+          MPI_Barrier(PETSC_COMM_WORLD);
+          const auto start = std::chrono::steady_clock::now();
+          for (int s = 0; s < 2000; ++s) d.step(v);
+          t = std::min(
+              t, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 2000);
+        }
+        MPI_Allreduce(MPI_IN_PLACE, &t, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+        if (rank == 0)
+          std::printf(
+              "1D CN step, pz = %d, %-8s %8.1f us per step (%.2f ns per node and rank, %ld iterations)\n",
+              ranks, solver == MonodomainParameters::Solver::thomas ? "thomas" : "petsc_cg", 1e6 * t,
+              1e9 * t * ranks / (fibers * nodes), long(d.last_iterations()));
+      }
     } else {
       performance();
     }

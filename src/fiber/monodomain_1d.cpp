@@ -172,13 +172,12 @@ void Monodomain1D::step(Vec vm) {
 }
 
 void Monodomain1D::step(double* vm) {
-  if (column_size_ > 1 &&
-      (parameters_.theta < 1.0 || parameters_.mass == MonodomainParameters::Mass::consistent))
-    exchange_halo(vm);
   if (parameters_.solver == MonodomainParameters::Solver::petsc_cg) {
+    if (column_size_ > 1) exchange_halo(vm);
     petsc_solve(vm);
     return;
   }
+  if (column_size_ > 1) keep_old_ends(vm);  // the neighbours' share of B V, applied in the correction
   apply_rhs(vm, vm);
   thomas_solve(vm);
   if (column_size_ > 1) correct_with_reduced_system(vm);
@@ -239,13 +238,17 @@ void Monodomain1D::thomas_solve(double* x) const {
 
 // ---------------------------------------------------------------- partition method (pz > 1)
 //
-// Rank r of a column holds segment r of each fiber; its equations read
-//   A_r x_r = rhs_r - x_L a_below e_1 - x_R a_last e_n,
-// x_L = last value of segment r-1, x_R = first value of segment r+1. With y = A_r^-1 rhs_r,
-// u = A_r^-1 a_below e_1, w = A_r^-1 a_last e_n: x_r = y - x_L u - x_R w. Its first and last
-// entries give 2 equations per segment in the 2 pz end values (one when the segment is a
-// single node), a small banded system per fiber, factored once and solved by every rank of
-// the column from the gathered y end values.
+// Rank r of a column holds segment r of each fiber. With the couplings of its end nodes to the
+// neighbour segments, a_below, b_below (node zs-1 with zs) and a_above, b_above (last node with
+// the next segment's first), its equations read
+//   A_r x = b_r + (b_below v_L - a_below x_L) e_1 + (b_above v_R - a_above x_R) e_n,
+// b_r = the rank's own part of B V, v_L, v_R the neighbours' old end values, x_L, x_R their new
+// ones. With y = A_r^-1 b_r, u = A_r^-1 e_1, w = A_r^-1 e_n (u, w computed once):
+//   x = y + (b_below v_L - a_below x_L) u + (b_above v_R - a_above x_R) w.
+// Its first and last entries give 2 equations per segment in the 2 pz new end values (one when the
+// segment is a single node): a small banded system per fiber, factored once, solved by every rank
+// of the column from one MPI_Allgather of {y_1, y_n, v_1, v_n} per fiber and rank: one collective
+// per step, the old end values (B's coupling across the cut) travel with it.
 
 void Monodomain1D::setup_reduced_system() {
   const PetscInt F = fibers_, Z = slices_;
@@ -253,25 +256,29 @@ void Monodomain1D::setup_reduced_system() {
   response_below_.assign(n_all, 0.0);
   response_above_.assign(n_all, 0.0);
   for (PetscInt f = 0; f < F; ++f) {
-    response_below_[f] = a_off_below_[f];
-    response_above_[f + F * (Z - 1)] = a_off_[f + F * (Z - 1)];
+    response_below_[f] = 1.0;
+    response_above_[f + F * (Z - 1)] = 1.0;
   }
   thomas_solve(response_below_.data());
   thomas_solve(response_above_.data());
 
-  // Per rank of the column: its segment length and the end entries of u and w per fiber.
+  // Per rank of the column: its segment length and, per fiber, the end entries of u and w times
+  // the matrix couplings (the reduced matrix) and times the right-hand-side couplings.
   const int P = column_size_;
   std::vector<int> lengths(P);
   const int my_length = static_cast<int>(Z);
   MPI_Allgather(&my_length, 1, MPI_INT, lengths.data(), 1, MPI_INT, column_);
-  std::vector<double> ends(static_cast<std::size_t>(4 * F)), all_ends(static_cast<std::size_t>(4 * F * P));
+  std::vector<double> ends(static_cast<std::size_t>(8 * F)), all_ends(static_cast<std::size_t>(8 * F * P));
   for (PetscInt f = 0; f < F; ++f) {
-    ends[f] = response_below_[f];
-    ends[F + f] = response_below_[f + F * (Z - 1)];
-    ends[2 * F + f] = response_above_[f];
-    ends[3 * F + f] = response_above_[f + F * (Z - 1)];
+    const PetscInt last = f + F * (Z - 1);
+    const double u1 = response_below_[f], un = response_below_[last];
+    const double w1 = response_above_[f], wn = response_above_[last];
+    const double a_lo = a_off_below_[f], a_hi = a_off_[last], b_lo = b_off_below_[f], b_hi = b_off_[last];
+    const double e[8] = {a_lo * u1, a_lo * un, a_hi * w1, a_hi * wn,
+                         b_lo * u1, b_lo * un, b_hi * w1, b_hi * wn};
+    for (int c = 0; c < 8; ++c) ends[c * F + f] = e[c];
   }
-  MPI_Allgather(ends.data(), static_cast<int>(4 * F), MPI_DOUBLE, all_ends.data(), static_cast<int>(4 * F),
+  MPI_Allgather(ends.data(), static_cast<int>(8 * F), MPI_DOUBLE, all_ends.data(), static_cast<int>(8 * F),
                 MPI_DOUBLE, column_);
 
   reduced_first_.assign(P, 0);
@@ -284,13 +291,14 @@ void Monodomain1D::setup_reduced_system() {
   reduced_size_ = R;
   reduced_lu_.assign(static_cast<std::size_t>(F * R * R), 0.0);
   reduced_pivots_.assign(static_cast<std::size_t>(F * R), 0);
+  rhs_coupling_.assign(static_cast<std::size_t>(4 * F * P), 0.0);
   for (PetscInt f = 0; f < F; ++f) {
     double* a = reduced_lu_.data() + f * R * R;
     for (int r = 0; r < P; ++r) {
-      const double* e = all_ends.data() + 4 * F * r;
-      const double u1 = e[f], un = e[F + f], w1 = e[2 * F + f], wn = e[3 * F + f];
+      const double* e = all_ends.data() + 8 * F * r;
+      for (int c = 0; c < 4; ++c) rhs_coupling_[(4 * r + c) * F + f] = e[(4 + c) * F + f];
       const int rows[2] = {reduced_first_[r], reduced_last_[r]};
-      const double u[2] = {u1, un}, w[2] = {w1, wn};
+      const double u[2] = {e[f], e[F + f]}, w[2] = {e[2 * F + f], e[3 * F + f]};
       for (int end = 0; end < (lengths[r] > 1 ? 2 : 1); ++end) {
         double* row = a + rows[end] * R;
         row[rows[end]] += 1.0;
@@ -315,8 +323,18 @@ void Monodomain1D::setup_reduced_system() {
       }
     }
   }
-  end_values_.assign(static_cast<std::size_t>(2 * F), 0.0);
-  gathered_ends_.assign(static_cast<std::size_t>(2 * F * P), 0.0);
+  end_values_.assign(static_cast<std::size_t>(4 * F), 0.0);
+  gathered_ends_.assign(static_cast<std::size_t>(4 * F * P), 0.0);
+  left_.assign(static_cast<std::size_t>(F), 0.0);
+  right_.assign(static_cast<std::size_t>(F), 0.0);
+}
+
+void Monodomain1D::keep_old_ends(const double* vm) {
+  const PetscInt F = fibers_, Z = slices_;
+  for (PetscInt f = 0; f < F; ++f) {
+    end_values_[2 * F + f] = vm[f];
+    end_values_[3 * F + f] = vm[f + F * (Z - 1)];
+  }
 }
 
 void Monodomain1D::correct_with_reduced_system(double* x) {
@@ -326,16 +344,18 @@ void Monodomain1D::correct_with_reduced_system(double* x) {
     end_values_[f] = x[f];
     end_values_[F + f] = x[f + F * (Z - 1)];
   }
-  MPI_Allgather(end_values_.data(), static_cast<int>(2 * F), MPI_DOUBLE, gathered_ends_.data(),
-                static_cast<int>(2 * F), MPI_DOUBLE, column_);
-  std::vector<double>& left = halo_below_;  // reused: x_L, x_R per fiber
-  std::vector<double>& right = halo_above_;
+  MPI_Allgather(end_values_.data(), static_cast<int>(4 * F), MPI_DOUBLE, gathered_ends_.data(),
+                static_cast<int>(4 * F), MPI_DOUBLE, column_);
+  // gathered_ends_ of rank r: [y_1 | y_n | old v_1 | old v_n], F values each.
+  auto gathered = [&](int r, int c, PetscInt f) { return gathered_ends_[(4 * r + c) * F + f]; };
+  auto coupling = [&](int r, int c, PetscInt f) { return rhs_coupling_[(4 * r + c) * F + f]; };
   std::vector<double> z(static_cast<std::size_t>(R));
   for (PetscInt f = 0; f < F; ++f) {
     for (int r = 0; r < P; ++r) {
-      const double* y = gathered_ends_.data() + 2 * F * r;
-      z[reduced_first_[r]] = y[f];
-      z[reduced_last_[r]] = y[F + f];
+      const double v_left = r > 0 ? gathered(r - 1, 3, f) : 0.0,
+                   v_right = r + 1 < P ? gathered(r + 1, 2, f) : 0.0;
+      z[reduced_first_[r]] = gathered(r, 0, f) + coupling(r, 0, f) * v_left + coupling(r, 2, f) * v_right;
+      z[reduced_last_[r]] = gathered(r, 1, f) + coupling(r, 1, f) * v_left + coupling(r, 3, f) * v_right;
     }
     const double* a = reduced_lu_.data() + f * R * R;
     const int* piv = reduced_pivots_.data() + f * R;
@@ -347,15 +367,23 @@ void Monodomain1D::correct_with_reduced_system(double* x) {
       for (int k = c + 1; k < R; ++k) z[c] -= a[c * R + k] * z[k];
       z[c] /= a[c * R + c];
     }
-    left[f] = me > 0 ? z[reduced_last_[me - 1]] : 0.0;
-    right[f] = me + 1 < P ? z[reduced_first_[me + 1]] : 0.0;
+    // The coefficients of u and w in x = y + (b_below v_L - a_below x_L) u + (b_above v_R - a_above x_R) w.
+    const PetscInt last = f + F * (Z - 1);
+    const double x_left = me > 0 ? z[reduced_last_[me - 1]] : 0.0,
+                 x_right = me + 1 < P ? z[reduced_first_[me + 1]] : 0.0;
+    const double v_left = me > 0 ? gathered(me - 1, 3, f) : 0.0,
+                 v_right = me + 1 < P ? gathered(me + 1, 2, f) : 0.0;
+    left_[f] = b_off_below_[f] * v_left - a_off_below_[f] * x_left;
+    right_[f] = b_off_[last] * v_right - a_off_[last] * x_right;
   }
   const double* u = response_below_.data();
   const double* w = response_above_.data();
+  const double* cu = left_.data();
+  const double* cw = right_.data();
   for (PetscInt kl = 0; kl < Z; ++kl) {
     const PetscInt o = F * kl;
 #pragma omp simd
-    for (PetscInt f = 0; f < F; ++f) x[o + f] -= left[f] * u[o + f] + right[f] * w[o + f];
+    for (PetscInt f = 0; f < F; ++f) x[o + f] += cu[f] * u[o + f] + cw[f] * w[o + f];
   }
 }
 

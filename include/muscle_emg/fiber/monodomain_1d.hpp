@@ -23,8 +23,9 @@
 /// - `thomas` (default): a batched Thomas sweep over all local fibers with the LU factors
 ///   computed once; one z-slice of the local fibers is contiguous, so every sweep step
 ///   vectorizes over fibers. With pz > 1 a partition (substructuring) method: each rank solves
-///   its segment, the ranks of a fiber column exchange 2 values per fiber (one MPI_Allgather) and
-///   solve the small reduced system for the segment end values, then correct their segment.
+///   its segment, the ranks of a fiber column exchange 4 values per fiber (one MPI_Allgather, the
+///   only message of the step) and solve the small reduced system for the segment end values,
+///   then correct their segment.
 /// - `petsc_cg`: PETSc KSP CG with block Jacobi / ILU(0) (exact for the tridiagonal blocks when
 ///   pz = 1: one iteration), options prefix `fiber_` (e.g. -fiber_ksp_rtol).
 
@@ -91,6 +92,7 @@ class Monodomain1D {
   void exchange_halo(const double* vm);
   void apply_rhs(const double* vm, double* rhs);  // rhs may alias vm
   void thomas_solve(double* x) const;             // in place: rhs in, A_loc^{-1} rhs out
+  void keep_old_ends(const double* vm);           // pz > 1, before the rhs overwrites vm
   void correct_with_reduced_system(double* x);    // pz > 1
   void petsc_solve(double* vm);
 
@@ -110,17 +112,18 @@ class Monodomain1D {
   std::vector<double> a_off_below_, b_off_below_;        // per fiber: coupling of node zs-1 with zs
   std::vector<double> inverse_pivot_, upper_factor_;     // Thomas LU factors of the local block
   std::vector<double> rhs_;
-  std::vector<double> halo_below_, halo_above_;  // Vm of nodes zs-1 and zs+nz, per fiber
+  std::vector<double> halo_below_, halo_above_;  // petsc_cg, pz > 1: Vm of nodes zs-1 and zs+nz, per fiber
   std::vector<double> slice_buffer_;             // 2 slices: old values while rhs overwrites vm
 
-  // pz > 1: segment responses to unit end couplings and the reduced system (per fiber, dense LU).
-  std::vector<double> response_below_,
-      response_above_;  // u = A_loc^-1 (a_below e_1), w = A_loc^-1 (a_last e_n)
+  // thomas, pz > 1: segment responses to unit end loads and the reduced system (per fiber, dense LU).
+  std::vector<double> response_below_, response_above_;  // u = A_loc^-1 e_1, w = A_loc^-1 e_n
   int reduced_size_ = 0;
   std::vector<int> reduced_first_, reduced_last_;   // per column rank: unknown index of its first/last node
   std::vector<double> reduced_lu_;                  // [fiber][R x R]
   std::vector<int> reduced_pivots_;                 // [fiber][R]
-  std::vector<double> end_values_, gathered_ends_;  // [2 fibers] local y ends / [column][2 fibers]
+  std::vector<double> rhs_coupling_;                // [column][4][fiber]: b_below u_1, u_n, b_above w_1, w_n
+  std::vector<double> end_values_, gathered_ends_;  // [4][fiber]: y_1, y_n, old v_1, v_n / [column][4][fiber]
+  std::vector<double> left_, right_;                // per fiber: the coefficients of u and w
 
   // petsc_cg
   PetscMat matrix_;
