@@ -2,6 +2,7 @@
 
 #include "muscle_emg/app/simulation.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
+#include "muscle_emg/motor/motor_units.hpp"
 
 namespace muscle_emg {
 
@@ -10,6 +11,7 @@ const ParameterRegistry& scenario_registry() {
     ParameterRegistry r;
     RunParameters::declare(r);
     MeshParameters::declare(r);
+    MotorUnitParameters::declare(r);
     return r;
   }();
   return registry;

@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// The fibers a rank owns, seen across the muscle: the columns (i, j) of its owned box of the
+/// fiber grid. Everything the motor layer computes per fiber is computed for these columns
+/// only; no rank holds a per-fiber array of the whole muscle.
+
+#include <array>
+
+#include "muscle_emg/mesh/muscle_mesh.hpp"
+
+namespace muscle_emg {
+
+struct FiberColumns {
+  PetscInt fibers_x = 0, fibers_y = 0;  ///< Fx, Fy: fibers across the muscle
+  PetscInt fiber_nodes = 0;             ///< Nz: nodes per fiber
+  GridBox box;                          ///< owned fiber nodes (global indices)
+
+  /// The columns of `mesh`'s owned fiber box (not collective).
+  static FiberColumns of(const MuscleMesh& mesh);
+
+  PetscInt fibers() const { return fibers_x * fibers_y; }
+  PetscInt local_count() const { return box.count() > 0 ? box.nx * box.ny : 0; }
+  /// Local column number of owned fiber (i, j), i fastest (the order of one z-slice).
+  PetscInt local_index(PetscInt i, PetscInt j) const { return (i - box.xs) + box.nx * (j - box.ys); }
+  /// Natural (global) fiber number i + Fx j, the order of every per-fiber dataset.
+  PetscInt natural_index(PetscInt i, PetscInt j) const { return i + fibers_x * j; }
+  /// True when this rank owns node k = 0 of its fibers: exactly one rank per fiber does, so
+  /// sums over these ranks count every fiber once.
+  bool owns_first_slice() const { return box.count() > 0 && box.zs == 0; }
+  bool owns_node(PetscInt k) const { return k >= box.zs && k < box.zs + box.nz; }
+  /// Logical cross-section coordinates (X, Y) in [-1, 1]^2 of fiber (i, j).
+  std::array<double, 2> logical_position(PetscInt i, PetscInt j) const {
+    return {-1.0 + 2.0 * static_cast<double>(i) / static_cast<double>(fibers_x - 1),
+            -1.0 + 2.0 * static_cast<double>(j) / static_cast<double>(fibers_y - 1)};
+  }
+};
+
+inline FiberColumns FiberColumns::of(const MuscleMesh& mesh) {
+  const MeshSizes& s = mesh.sizes();
+  return {s.fibers_x, s.fibers_y, s.fiber_nodes, mesh.fiber_box()};
+}
+
+}  // namespace muscle_emg

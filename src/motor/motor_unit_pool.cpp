@@ -1,0 +1,252 @@
+#include "muscle_emg/motor/motor_unit_pool.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "muscle_emg/motor/counter_random.hpp"
+#include "muscle_emg/motor/firing_table_import.hpp"
+#include "muscle_emg/scenario/scenario.hpp"
+#include "muscle_emg/util/error.hpp"
+
+namespace muscle_emg {
+
+// ---------------------------------------------------------------- parameters
+
+void MotorUnitPoolParameters::declare(ParameterRegistry& r) {
+  r.integer("motor_units.count", 100, Range::between(1, 100000), "Number of motor units n (MU 0 the smallest).");
+  r.integer("motor_units.seed", 1, Range::non_negative(),
+            "Seed of every random draw of the motor layer (territories, fiber draws, spike trains, junctions).");
+  r.real("motor_units.size_ratio", Dimension::none, 10.0, Range::at_least(1.0),
+         "Fibers of the largest over the smallest MU; sizes grow exponentially with the MU index.");
+  r.real("motor_units.size_basis", Dimension::none, 0.0, Range::non_negative(),
+         "opendihu's basis b (MU m gets a share ~ b^m, opendihu: 1.02); 0 uses size_ratio instead.");
+  r.real("motor_units.territory_overlap", Dimension::none, 4.0, Range::between(0.05, 1000.0),
+         "Sum of the territory areas over the cross-section area: how many territories cover a point on average.");
+  r.string("motor_units.fiber_distribution", std::string(""),
+           "An opendihu MU_fibre_distribution_*.txt file (1-based MU per fiber) replacing the territory assignment; empty: territories.");
+}
+
+MotorUnitPoolParameters MotorUnitPoolParameters::from(const ScenarioView& s) {
+  MotorUnitPoolParameters p;
+  p.count = static_cast<int>(s.integer("motor_units.count"));
+  p.seed = static_cast<std::uint64_t>(s.integer("motor_units.seed"));
+  p.size_ratio = s.real("motor_units.size_ratio");
+  p.size_basis = s.real("motor_units.size_basis");
+  p.territory_overlap = s.real("motor_units.territory_overlap");
+  p.fiber_distribution_file = s.string("motor_units.fiber_distribution");
+  if (s.given("motor_units.size_basis") && s.given("motor_units.size_ratio") && p.size_basis > 0.0) {
+    s.fail("motor_units.size_basis", "both size_basis and size_ratio are given", "one of them");
+  }
+  return p;
+}
+
+// ---------------------------------------------------------------- sizes and territories
+
+namespace {
+
+// Sums over fibers in fixed point: exact in int64 and independent of the summation order.
+constexpr double fixed_point_scale = 0x1.0p40;
+
+std::int64_t to_fixed(double x) { return std::llround(x * fixed_point_scale); }
+
+void sum_over_ranks(std::vector<std::int64_t>& v, MPI_Comm comm) {
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_INT64_T, MPI_SUM, comm);
+}
+
+}  // namespace
+
+std::vector<double> MotorUnitPool::relative_sizes(const MotorUnitPoolParameters& p) {
+  const int n = p.count;
+  const double basis =
+      p.size_basis > 0.0 ? p.size_basis : (n > 1 ? std::pow(p.size_ratio, 1.0 / (n - 1)) : 1.0);
+  std::vector<double> sizes(static_cast<std::size_t>(n));
+  for (int m = 0; m < n; ++m) sizes[static_cast<std::size_t>(m)] = std::pow(basis, m);
+  return sizes;
+}
+
+MotorUnitPool::MotorUnitPool(const MotorUnitPoolParameters& p, const FiberColumns& columns, MPI_Comm comm)
+    : comm_(comm), columns_(columns) {
+  MUSCLE_EMG_VERIFY(p.count >= 1, "a motor-unit pool needs at least one MU");
+  MUSCLE_EMG_VERIFY(columns.fibers_x >= 2 && columns.fibers_y >= 2, "the fiber grid needs 2 x 2 fibers or more");
+  const std::vector<double> sizes = relative_sizes(p);
+  double total = 0.0;
+  for (double s : sizes) total += s;
+  share_.resize(sizes.size());
+  for (std::size_t m = 0; m < sizes.size(); ++m) share_[m] = sizes[m] / total;
+
+  if (p.fiber_distribution_file.empty()) {
+    place_territories(p);
+    assign_by_territories(p);
+    describe_assignment();
+  } else {
+    local_mu_ = read_fiber_distribution(p.fiber_distribution_file, columns_, p.count);
+    describe_assignment();
+  }
+}
+
+void MotorUnitPool::place_territories(const MotorUnitPoolParameters& p) {
+  // R2 sequence: x_m = frac(o + m (1/g, 1/g^2)), g the plastic number (g^3 = g + 1).
+  constexpr double g = 1.32471795724474602596;
+  const double a1 = 1.0 / g, a2 = 1.0 / (g * g);
+  const double o1 = random_uniform(p.seed, RandomStream::territory_centre, 0, 0);
+  const double o2 = random_uniform(p.seed, RandomStream::territory_centre, 0, 1);
+  territories_.resize(share_.size());
+  for (std::size_t m = 0; m < share_.size(); ++m) {
+    MotorUnitTerritory& t = territories_[m];
+    t.radius = std::sqrt(p.territory_overlap * 4.0 * share_[m] / std::numbers::pi);
+    const double half = std::max(0.0, 1.0 - 0.5 * t.radius);  // centre within half a radius of the surface
+    const double u = std::fmod(o1 + static_cast<double>(m + 1) * a1, 1.0);
+    const double v = std::fmod(o2 + static_cast<double>(m + 1) * a2, 1.0);
+    t.x = (2.0 * u - 1.0) * half;
+    t.y = (2.0 * v - 1.0) * half;
+  }
+}
+
+void MotorUnitPool::assign_by_territories(const MotorUnitPoolParameters& p) {
+  const FiberColumns& c = columns_;
+  const std::size_t n = share_.size();
+  const PetscInt local = c.local_count();
+  // Candidates of each local fiber: the MUs whose territory covers it (index order), or the
+  // single nearest one in distance / radius.
+  std::vector<std::size_t> offsets{0};
+  std::vector<int> candidates;
+  std::vector<char> covered;
+  std::int64_t uncovered_local = 0;
+  for (PetscInt j = c.box.ys; j < c.box.ys + c.box.ny && local > 0; ++j) {
+    for (PetscInt i = c.box.xs; i < c.box.xs + c.box.nx; ++i) {
+      const auto [x, y] = c.logical_position(i, j);
+      int nearest = 0;
+      double nearest_distance = std::numeric_limits<double>::infinity();
+      const std::size_t before = candidates.size();
+      for (std::size_t m = 0; m < n; ++m) {
+        const MotorUnitTerritory& t = territories_[m];
+        const double d = std::hypot(x - t.x, y - t.y);
+        if (d <= t.radius) candidates.push_back(static_cast<int>(m));
+        if (d / t.radius < nearest_distance) {
+          nearest_distance = d / t.radius;
+          nearest = static_cast<int>(m);
+        }
+      }
+      if (candidates.size() == before) {
+        candidates.push_back(nearest);
+        if (c.owns_first_slice()) ++uncovered_local;
+      }
+      offsets.push_back(candidates.size());
+    }
+  }
+
+  // Fit the weights: w_m <- w_m T_m / E_m, E_m = sum over fibers of w_m / (sum of covering w).
+  std::vector<double> weight(n, 1.0);
+  const double fibers = static_cast<double>(c.fibers());
+  constexpr int max_iterations = 300;
+  constexpr double tolerance = 1e-4;  // relative error of the expected counts
+  std::vector<std::int64_t> sums(n);
+  expected_counts_.assign(n, 0.0);
+  for (int iteration = 0;; ++iteration) {
+    std::fill(sums.begin(), sums.end(), 0);
+    if (c.owns_first_slice()) {
+      for (PetscInt f = 0; f < local; ++f) {
+        const std::size_t a = offsets[static_cast<std::size_t>(f)], b = offsets[static_cast<std::size_t>(f) + 1];
+        double w = 0.0;
+        for (std::size_t q = a; q < b; ++q) w += weight[static_cast<std::size_t>(candidates[q])];
+        for (std::size_t q = a; q < b; ++q) {
+          const auto m = static_cast<std::size_t>(candidates[q]);
+          sums[m] += b - a == 1 ? to_fixed(1.0) : to_fixed(weight[m] / w);
+        }
+      }
+    }
+    sum_over_ranks(sums, comm_);
+    double error = 0.0;
+    for (std::size_t m = 0; m < n; ++m) {
+      expected_counts_[m] = static_cast<double>(sums[m]) / fixed_point_scale;
+      const double target = share_[m] * fibers;
+      if (expected_counts_[m] > 0.0) error = std::max(error, std::abs(expected_counts_[m] - target) / target);
+    }
+    fit_iterations_ = iteration;
+    if (error < tolerance || iteration == max_iterations) break;
+    for (std::size_t m = 0; m < n; ++m) {
+      // A MU whose territory covers no fiber keeps its weight; the growth of one that cannot
+      // reach its target (too few fibers in its territory) is bounded.
+      if (expected_counts_[m] > 0.0) weight[m] = std::min(weight[m] * share_[m] * fibers / expected_counts_[m], 1e12);
+    }
+  }
+
+  // Draw each fiber's MU from the pure function of (seed, natural fiber number).
+  local_mu_.assign(static_cast<std::size_t>(local), -1);
+  for (PetscInt j = c.box.ys; j < c.box.ys + c.box.ny && local > 0; ++j) {
+    for (PetscInt i = c.box.xs; i < c.box.xs + c.box.nx; ++i) {
+      const auto f = static_cast<std::size_t>(c.local_index(i, j));
+      const std::size_t a = offsets[f], b = offsets[f + 1];
+      double w = 0.0;
+      for (std::size_t q = a; q < b; ++q) w += weight[static_cast<std::size_t>(candidates[q])];
+      const double u = random_uniform(p.seed, RandomStream::fiber_assignment,
+                                      static_cast<std::uint64_t>(c.natural_index(i, j)), 0) * w;
+      double cumulative = 0.0;
+      int chosen = candidates[b - 1];
+      for (std::size_t q = a; q < b; ++q) {
+        cumulative += weight[static_cast<std::size_t>(candidates[q])];
+        if (u < cumulative) {
+          chosen = candidates[q];
+          break;
+        }
+      }
+      local_mu_[f] = chosen;
+    }
+  }
+  std::vector<std::int64_t> u{uncovered_local};
+  sum_over_ranks(u, comm_);
+  uncovered_ = u[0];
+}
+
+void MotorUnitPool::describe_assignment() {
+  const FiberColumns& c = columns_;
+  const std::size_t n = share_.size();
+  // Per MU: fiber count and the integer sums of i and j (exact), over first-slice owners.
+  std::vector<std::int64_t> sums(3 * n, 0);
+  if (c.owns_first_slice()) {
+    for (PetscInt j = c.box.ys; j < c.box.ys + c.box.ny; ++j) {
+      for (PetscInt i = c.box.xs; i < c.box.xs + c.box.nx; ++i) {
+        const int m = motor_unit_of(i, j);
+        if (m < 0) continue;
+        sums[3 * static_cast<std::size_t>(m)] += 1;
+        sums[3 * static_cast<std::size_t>(m) + 1] += i;
+        sums[3 * static_cast<std::size_t>(m) + 2] += j;
+      }
+    }
+  }
+  sum_over_ranks(sums, comm_);
+  fiber_counts_.resize(n);
+  std::int64_t assigned = 0;
+  for (std::size_t m = 0; m < n; ++m) assigned += fiber_counts_[m] = sums[3 * m];
+  if (!territories_.empty()) return;
+
+  // From a distribution file: the realized shares, and each MU's centroid and extent.
+  territories_.resize(n);
+  const double hx = 2.0 / static_cast<double>(c.fibers_x - 1), hy = 2.0 / static_cast<double>(c.fibers_y - 1);
+  for (std::size_t m = 0; m < n; ++m) {
+    const auto count = static_cast<double>(fiber_counts_[m]);
+    share_[m] = assigned > 0 ? count / static_cast<double>(assigned) : 0.0;
+    if (fiber_counts_[m] > 0) {
+      territories_[m].x = -1.0 + hx * static_cast<double>(sums[3 * m + 1]) / count;
+      territories_[m].y = -1.0 + hy * static_cast<double>(sums[3 * m + 2]) / count;
+    }
+  }
+  std::vector<double> radius(n, 0.0);
+  if (c.owns_first_slice()) {
+    for (PetscInt j = c.box.ys; j < c.box.ys + c.box.ny; ++j) {
+      for (PetscInt i = c.box.xs; i < c.box.xs + c.box.nx; ++i) {
+        const int m = motor_unit_of(i, j);
+        if (m < 0) continue;
+        const auto [x, y] = c.logical_position(i, j);
+        const MotorUnitTerritory& t = territories_[static_cast<std::size_t>(m)];
+        radius[static_cast<std::size_t>(m)] = std::max(radius[static_cast<std::size_t>(m)], std::hypot(x - t.x, y - t.y));
+      }
+    }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, radius.data(), static_cast<int>(n), MPI_DOUBLE, MPI_MAX, comm_);
+  for (std::size_t m = 0; m < n; ++m) territories_[m].radius = radius[m];
+}
+
+}  // namespace muscle_emg
