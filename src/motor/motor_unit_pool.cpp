@@ -22,7 +22,7 @@ void MotorUnitPoolParameters::declare(ParameterRegistry& r) {
          "Fibers of the largest over the smallest MU; sizes grow exponentially with the MU index.");
   r.real("motor_units.size_basis", Dimension::none, 0.0, Range::non_negative(),
          "opendihu's basis b (MU m gets a share ~ b^m, opendihu: 1.02); 0 uses size_ratio instead.");
-  r.real("motor_units.territory_overlap", Dimension::none, 4.0, Range::between(0.05, 1000.0),
+  r.real("motor_units.territory_overlap", Dimension::none, 6.0, Range::between(0.05, 1000.0),
          "Sum of the territory areas over the cross-section area: how many territories cover a point on average.");
   r.string("motor_units.fiber_distribution", std::string(""),
            "An opendihu MU_fibre_distribution_*.txt file (1-based MU per fiber) replacing the territory assignment; empty: territories.");
@@ -96,11 +96,12 @@ void MotorUnitPool::place_territories(const MotorUnitPoolParameters& p) {
   for (std::size_t m = 0; m < share_.size(); ++m) {
     MotorUnitTerritory& t = territories_[m];
     t.radius = std::sqrt(p.territory_overlap * 4.0 * share_[m] / std::numbers::pi);
-    const double half = std::max(0.0, 1.0 - 0.5 * t.radius);  // centre within half a radius of the surface
     const double u = std::fmod(o1 + static_cast<double>(m + 1) * a1, 1.0);
     const double v = std::fmod(o2 + static_cast<double>(m + 1) * a2, 1.0);
-    t.x = (2.0 * u - 1.0) * half;
-    t.y = (2.0 * v - 1.0) * half;
+    // Centres anywhere in the cross-section; a territory may reach beyond the surface (its
+    // fibers are the ones inside), which keeps the coverage near the surface like inside.
+    t.x = 2.0 * u - 1.0;
+    t.y = 2.0 * v - 1.0;
   }
 }
 
@@ -108,30 +109,29 @@ void MotorUnitPool::assign_by_territories(const MotorUnitPoolParameters& p) {
   const FiberColumns& c = columns_;
   const std::size_t n = share_.size();
   const PetscInt local = c.local_count();
-  // Candidates of each local fiber: the MUs whose territory covers it (index order), or the
-  // single nearest one in distance / radius.
+  // Candidates of each local fiber: the MUs whose territory covers it, in index order. A fiber
+  // that no territory covers takes those whose territories, enlarged by factors 1.25, 1.25^2,
+  // ..., first cover it, so that the fitted weights act on it too.
   std::vector<std::size_t> offsets{0};
   std::vector<int> candidates;
-  std::vector<char> covered;
   std::int64_t uncovered_local = 0;
+  std::vector<double> normalized(n);
   for (PetscInt j = c.box.ys; j < c.box.ys + c.box.ny && local > 0; ++j) {
     for (PetscInt i = c.box.xs; i < c.box.xs + c.box.nx; ++i) {
       const auto [x, y] = c.logical_position(i, j);
-      int nearest = 0;
-      double nearest_distance = std::numeric_limits<double>::infinity();
-      const std::size_t before = candidates.size();
+      double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t m = 0; m < n; ++m) {
         const MotorUnitTerritory& t = territories_[m];
-        const double d = std::hypot(x - t.x, y - t.y);
-        if (d <= t.radius) candidates.push_back(static_cast<int>(m));
-        if (d / t.radius < nearest_distance) {
-          nearest_distance = d / t.radius;
-          nearest = static_cast<int>(m);
-        }
+        normalized[m] = std::hypot(x - t.x, y - t.y) / t.radius;
+        nearest = std::min(nearest, normalized[m]);
       }
-      if (candidates.size() == before) {
-        candidates.push_back(nearest);
+      double scale = 1.0;
+      if (nearest > 1.0) {
         if (c.owns_first_slice()) ++uncovered_local;
+        while (scale < nearest) scale *= 1.25;
+      }
+      for (std::size_t m = 0; m < n; ++m) {
+        if (normalized[m] <= scale) candidates.push_back(static_cast<int>(m));
       }
       offsets.push_back(candidates.size());
     }
@@ -153,7 +153,7 @@ void MotorUnitPool::assign_by_territories(const MotorUnitPoolParameters& p) {
         for (std::size_t q = a; q < b; ++q) w += weight[static_cast<std::size_t>(candidates[q])];
         for (std::size_t q = a; q < b; ++q) {
           const auto m = static_cast<std::size_t>(candidates[q]);
-          sums[m] += b - a == 1 ? to_fixed(1.0) : to_fixed(weight[m] / w);
+          sums[m] += to_fixed(weight[m] / w);
         }
       }
     }

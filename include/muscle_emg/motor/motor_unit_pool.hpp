@@ -8,12 +8,13 @@
 ///    for a largest/smallest ratio R, or opendihu's basis b directly. MU 0 is the smallest.
 ///  - Territories: a disc per MU, area = overlap * 4 * p_m (so on average `overlap`
 ///    territories cover a point), centre from the R2 low-discrepancy sequence (Roberts 2018,
-///    the 2D analogue of the golden ratio) shifted by a seeded offset, kept within half a
-///    radius of the muscle surface.
+///    the 2D analogue of the golden ratio) shifted by a seeded offset, anywhere in the
+///    cross-section (a territory may reach beyond the surface: its fibers are those inside).
 ///  - Assignment: fiber f draws its MU among the MUs whose territory covers it, with
 ///    probability w_m / sum of the covering w; the weights w are fitted (iterative
 ///    proportional fitting) so that each MU's expected fiber count is p_m times the fiber
-///    count. A fiber that no territory covers takes the MU of smallest distance/radius.
+///    count. A fiber that no territory covers draws among the first territories that cover
+///    it when all are enlarged by a factor 1.25, 1.25^2, ...
 ///
 /// Reproducibility: the centres, the draw of each fiber (a counter-based hash of (seed, fiber
 /// number)) and the weights (fitted from sums over fibers that are accumulated in 2^-40
@@ -43,7 +44,7 @@ struct MotorUnitPoolParameters {
   std::uint64_t seed = 1;          ///< seed of every random draw of the motor layer
   double size_ratio = 10.0;        ///< R: fibers of the largest / the smallest MU
   double size_basis = 0.0;         ///< b > 0: opendihu's basis (size of MU m ~ b^m), replaces R
-  double territory_overlap = 4.0;  ///< sum of territory areas / cross-section area
+  double territory_overlap = 6.0;  ///< sum of territory areas / cross-section area
   std::string fiber_distribution_file;  ///< opendihu MU_fibre_distribution file ("" = territories)
 
   static void declare(ParameterRegistry& registry);
@@ -70,7 +71,8 @@ class MotorUnitPool {
   const std::vector<std::int64_t>& fiber_counts() const { return fiber_counts_; }
   /// Expected fibers per MU under the fitted weights (replicated; 0 from a file).
   const std::vector<double>& expected_counts() const { return expected_counts_; }
-  /// Fibers whose draw fell back to the nearest territory (no territory covers them).
+  /// Fibers that no territory covers (they draw among the territories that, enlarged by the
+  /// least power of 1.25, cover them).
   std::int64_t uncovered_fibers() const { return uncovered_; }
   int fit_iterations() const { return fit_iterations_; }
 

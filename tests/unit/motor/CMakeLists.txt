@@ -1,0 +1,5 @@
+# Unit tests of the motor layer (serial).
+muscle_emg_unit_test(test_motor_unit_pool test_motor_unit_pool.cpp)
+muscle_emg_unit_test(test_fuglevand_recruitment test_fuglevand_recruitment.cpp)
+muscle_emg_unit_test(test_firing_table_import test_firing_table_import.cpp)
+muscle_emg_unit_test(test_motor_units test_motor_units.cpp)
