@@ -29,6 +29,14 @@ void MotorUnitParameters::declare(ParameterRegistry& r) {
   r.boolean("motor_units.firings.table_repeat", true,
             "Wrap the table's rows modulo their count, as opendihu does; false: no firings after the last row.");
   InnervationParameters::declare(r);
+  r.choice("motor_units.stimulus.kind", {"current", "clamp"}, "current",
+           "What a firing does at each of its fibers' junction nodes: a current pulse of `amplitude`, or Vm clamped at `value`.");
+  r.real("motor_units.stimulus.amplitude", Dimension::current_density, 400.0, Range::any(),
+         "Current pulse density at the junction node (positive depolarizes).");
+  r.real("motor_units.stimulus.value", Dimension::voltage, 20.0, Range::between(-200, 200),
+         "Clamp potential at the junction node (opendihu: 20 mV).");
+  r.real("motor_units.stimulus.duration", Dimension::time, 0.1, Range::positive(),
+         "Duration of the pulse or clamp (a clamp without it lasts 0.01 ms, as in opendihu).");
 }
 
 MotorUnitParameters MotorUnitParameters::from(const ScenarioView& s) {
@@ -58,6 +66,11 @@ MotorUnitParameters MotorUnitParameters::from(const ScenarioView& s) {
            "a list of {time, level} points, e.g. a ramp [{time: 0 ms, level: 0 %}, {time: 1 s, level: 50 %}]");
   }
   p.innervation = InnervationParameters::from(s);
+  p.stimulus.clamp = s.string("motor_units.stimulus.kind") == "clamp";
+  p.stimulus.amplitude = s.real("motor_units.stimulus.amplitude");
+  p.stimulus.value = s.real("motor_units.stimulus.value");
+  p.stimulus.duration =
+      p.stimulus.clamp && !s.given("motor_units.stimulus.duration") ? 0.01 : s.real("motor_units.stimulus.duration");
   return p;
 }
 

@@ -24,6 +24,15 @@ namespace muscle_emg {
 
 enum class FiringSource { recruitment, csv, table };
 
+/// What one firing does to each of its fibers at the junction node (the fiber layer's
+/// protocols: a current pulse or a voltage clamp).
+struct MotorStimulus {
+  bool clamp = false;        ///< false: current pulse of `amplitude`; true: Vm held at `value`
+  double amplitude = 400.0;  ///< [uA/cm^2] current density (positive depolarizes)
+  double value = 20.0;       ///< [mV] clamp potential (opendihu: 20 mV)
+  double duration = 0.1;     ///< [ms] (a clamp given no duration lasts 0.01 ms, as in opendihu)
+};
+
 struct MotorUnitParameters {
   bool enabled = false;
   MotorUnitPoolParameters pool;
@@ -35,6 +44,7 @@ struct MotorUnitParameters {
   double table_start = 0.0;      ///< [ms] rows before this time are skipped
   bool table_repeat = true;      ///< rows wrap modulo their count (opendihu)
   InnervationParameters innervation;
+  MotorStimulus stimulus;
 
   static void declare(ParameterRegistry& registry);
   static MotorUnitParameters from(const ScenarioView& scenario);
