@@ -9,6 +9,7 @@
 
 #include "muscle_emg/app/scenario_keys.hpp"
 #include "muscle_emg/io/grid_series.hpp"
+#include "muscle_emg/io/motor_unit_record.hpp"
 #include "muscle_emg/io/run_report.hpp"
 #include "muscle_emg/util/error.hpp"
 #include "muscle_emg/util/phase_timer.hpp"
@@ -84,7 +85,8 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
       command_line_(command_line),
       scenario_(Scenario::from_file(command_line.scenario_file, command_line.overrides, scenario_registry())),
       mesh_parameters_(MeshParameters::from(scenario_)),
-      run_parameters_(RunParameters::from(scenario_)) {
+      run_parameters_(RunParameters::from(scenario_)),
+      motor_parameters_(MotorUnitParameters::from(scenario_)) {
   MPI_Comm_size(comm, &ranks_);
   if (!command_line.output_dir.empty()) run_parameters_.directory = command_line.output_dir;
   int planned_ranks = ranks_;
@@ -151,6 +153,18 @@ void Simulation::run() {
     log.info(fmt::format("muscle-emg {}: {} on {} ranks", MUSCLE_EMG_VERSION, scenario_.file(), ranks_));
     mesh = std::make_unique<MuscleMesh>(mesh_parameters_, comm_);
     log.info("decomposition " + mesh->decomposition().text());
+  }
+  std::unique_ptr<MotorUnits> motor_units;
+  if (motor_parameters_.enabled) {
+    {
+      auto scope = timer.scope("init");
+      motor_units = std::make_unique<MotorUnits>(motor_parameters_, FiberColumns::of(*mesh),
+                                                 run_parameters_.end_time, comm_);
+    }
+    auto scope = timer.scope("output");
+    write_motor_units_h5(dir + "/motor_units.h5", *motor_units, mesh->geometry(), comm_);
+    write_firings_csv(dir + "/firings.csv", motor_units->firing_times(), comm_);
+    log.info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv", motor_units->pool().count()));
   }
 
   // Until the physics lands, an analytic pattern exercises the writers: a pulse leaving the

@@ -11,6 +11,7 @@
 
 #include "muscle_emg/app/command_line.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
+#include "muscle_emg/motor/motor_units.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
 
 namespace muscle_emg {
@@ -45,6 +46,7 @@ class Simulation {
   Scenario scenario_;
   MeshParameters mesh_parameters_;
   RunParameters run_parameters_;
+  MotorUnitParameters motor_parameters_;
   int ranks_ = 1;
   Decomposition decomposition_;
 };
