@@ -13,7 +13,7 @@
 /// the unit in which the thresholds are written (RTE_1 = RR^(1/n), about 1; RTE_n = RR); g_e
 /// is in Hz per excitation unit. The scenario gives E(t) in percent of the maximal excitation
 /// E_max = RTE_n + (PFR_n - MFR) / g_e, the least excitation at which every MU, the last one
-/// included, fires at its peak rate (Fuglevand's definition of maximal excitation). With the
+/// included, fires at its peak rate (so 100 % saturates the pool, as in Fuglevand's model). With the
 /// defaults (RR 30, g_e 1 Hz, MFR 8 Hz, PFR_1 35 Hz, PFRD 10 Hz) E_max = 30 + 17 = 47.
 ///
 /// Spike trains (a pure function of (seed, MU), so identical on every rank):
