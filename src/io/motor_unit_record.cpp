@@ -1,7 +1,7 @@
 #include "muscle_emg/io/motor_unit_record.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 #include <fstream>
 #include <tuple>
 
@@ -14,9 +14,12 @@ namespace {
 
 const char* source_name(FiringSource s) {
   switch (s) {
-    case FiringSource::csv: return "csv";
-    case FiringSource::table: return "table";
-    case FiringSource::recruitment: break;
+    case FiringSource::csv:
+      return "csv";
+    case FiringSource::table:
+      return "table";
+    case FiringSource::recruitment:
+      break;
   }
   return "recruitment";
 }
@@ -38,7 +41,8 @@ void write_fiber_datasets(Hdf5File& file, const MotorUnits& units, const Geometr
       node[n] = units.junction_node(i, j);
       const auto [x, y] = c.logical_position(i, j);
       const Point3 p = geometry.muscle_point(x, y, dz * static_cast<double>(node[n]));
-      for (int d = 0; d < 3; ++d) position[3 * n + static_cast<std::size_t>(d)] = p[static_cast<std::size_t>(d)];
+      for (int d = 0; d < 3; ++d)
+        position[3 * n + static_cast<std::size_t>(d)] = p[static_cast<std::size_t>(d)];
     }
   }
   file.write_box("/fibers/motor_unit", global, slice, 1, mu.data());
@@ -66,7 +70,8 @@ void write_motor_unit_table(Hdf5File& file, const MotorUnits& units, const Geome
   file.write_replicated("/motor_units/territory_centre", centre, {n, 2});
   file.write_replicated("/motor_units/territory_radius", radius, {n});
   file.write_replicated("/motor_units/territory_centre_position", centre_position, {n, 3});
-  file.write_replicated("/motor_units/maximal_excitation", std::vector<double>{units.recruitment().maximal_excitation()}, {1});
+  file.write_replicated("/motor_units/maximal_excitation",
+                        std::vector<double>{units.recruitment().maximal_excitation()}, {1});
 }
 
 void write_firings(Hdf5File& file, const FiringTimes& times) {
@@ -89,7 +94,8 @@ void write_motor_units_h5(const std::string& path, const MotorUnits& units, cons
                           MPI_Comm comm) {
   Hdf5File file(path, Hdf5File::Mode::create, comm);
   const MotorUnitParameters& p = units.parameters();
-  file.write_attribute("units", "time ms, rate Hz, position cm, threshold in excitation units, territory in logical [-1,1]");
+  file.write_attribute(
+      "units", "time ms, rate Hz, position cm, threshold in excitation units, territory in logical [-1,1]");
   file.write_attribute("firing_source", source_name(p.source));
   file.write_attribute("seed", std::to_string(p.pool.seed));
   file.write_attribute("fiber_grid", fmt::format("{} x {} fibers of {} nodes", units.columns().fibers_x,

@@ -42,8 +42,9 @@ FiringTable FiringTable::read(const std::string& path) {
       char* end = nullptr;
       const double v = std::strtod(token.c_str(), &end);
       if (end == token.c_str() || *end != '\0' || (v != 0.0 && v != 1.0)) {
-        fail_at(path, number, "entry '" + token + "' in column " + std::to_string(columns + 1) +
-                                  " is not 0 or 1 (expected a 0/1 table: rows = time steps, columns = MUs)");
+        fail_at(path, number,
+                "entry '" + token + "' in column " + std::to_string(columns + 1) +
+                    " is not 0 or 1 (expected a 0/1 table: rows = time steps, columns = MUs)");
       }
       if (v == 1.0) fires.push_back(static_cast<int>(columns));
       ++columns;
@@ -51,8 +52,9 @@ FiringTable FiringTable::read(const std::string& path) {
     if (columns == 0) continue;  // blank line
     if (table.columns_ == 0) table.columns_ = columns;
     if (columns != table.columns_) {
-      fail_at(path, number, "row has " + std::to_string(columns) + " columns, the first row " +
-                                std::to_string(table.columns_) + " (expected one column per MU in every row)");
+      fail_at(path, number,
+              "row has " + std::to_string(columns) + " columns, the first row " +
+                  std::to_string(table.columns_) + " (expected one column per MU in every row)");
     }
     table.firing_columns_.push_back(std::move(fires));
   }
@@ -65,7 +67,8 @@ FiringTimes FiringTable::firing_times(int mu_count, double interval, double star
   MUSCLE_EMG_VERIFY(interval > 0.0, "the row interval must be positive");
   FiringTimes times(static_cast<std::size_t>(mu_count));
   const auto first = static_cast<long>(std::ceil(std::max(0.0, start_time) / interval - 1e-9));
-  const long last_row = repeat ? static_cast<long>(std::ceil(end_time / interval)) : static_cast<long>(rows());
+  const long last_row =
+      repeat ? static_cast<long>(std::ceil(end_time / interval)) : static_cast<long>(rows());
   for (long r = first; r < last_row; ++r) {
     const double t = static_cast<double>(r) * interval;
     if (t >= end_time) break;
@@ -74,7 +77,8 @@ FiringTimes FiringTable::firing_times(int mu_count, double interval, double star
     // MU m reads column m mod columns (opendihu's wrap of the MU number).
     for (int m = 0; m < mu_count; ++m) {
       const int column = static_cast<int>(static_cast<std::size_t>(m) % columns_);
-      if (std::binary_search(fires.begin(), fires.end(), column)) times[static_cast<std::size_t>(m)].push_back(t);
+      if (std::binary_search(fires.begin(), fires.end(), column))
+        times[static_cast<std::size_t>(m)].push_back(t);
     }
   }
   return times;
@@ -95,8 +99,9 @@ long for_each_distribution_entry(const std::string& path, int mu_count, Visit vi
     char* end = nullptr;
     const long v = std::strtol(token.c_str(), &end, 10);
     if (end == token.c_str() || *end != '\0' || v < 1 || v > mu_count + 1) {
-      fail_at(path, line, "entry " + std::to_string(index + 1) + " '" + token + "' is not an MU number in 1.." +
-                              std::to_string(mu_count) + " (or " + std::to_string(mu_count + 1) + " for none)");
+      fail_at(path, line,
+              "entry " + std::to_string(index + 1) + " '" + token + "' is not an MU number in 1.." +
+                  std::to_string(mu_count) + " (or " + std::to_string(mu_count + 1) + " for none)");
     }
     visit(index++, v == mu_count + 1 ? -1 : static_cast<int>(v - 1));
     token.clear();
@@ -168,8 +173,9 @@ FiringTimes read_firing_csv(const std::string& path, int mu_count, double end_ti
     header_allowed = false;
     if (fields >> extra) fail_at(path, number, "more than two fields (expected 'mu,time')");
     if (mu < 0 || mu >= mu_count) {
-      fail_at(path, number, "MU " + std::to_string(mu) + " outside 0.." + std::to_string(mu_count - 1) +
-                                " (expected a 0-based index below motor_units.count)");
+      fail_at(path, number,
+              "MU " + std::to_string(mu) + " outside 0.." + std::to_string(mu_count - 1) +
+                  " (expected a 0-based index below motor_units.count)");
     }
     if (!(t >= 0.0)) fail_at(path, number, "negative firing time (expected a time >= 0 ms)");
     if (t < end_time) times[static_cast<std::size_t>(mu)].push_back(t);

@@ -53,7 +53,8 @@ bool ExcitationProfile::jumps_over(double level, double t) const {
   if ((*this)(t) < level) return false;
   if (points_.empty() || t <= points_.front().time) return true;  // above from the start
   // A step at t: the left limit is the level of the first point at t.
-  const auto first_at = std::find_if(points_.begin(), points_.end(), [t](const Point& p) { return p.time == t; });
+  const auto first_at =
+      std::find_if(points_.begin(), points_.end(), [t](const Point& p) { return p.time == t; });
   return first_at != points_.end() && first_at->level < level;
 }
 
@@ -91,7 +92,8 @@ FuglevandParameters FuglevandParameters::from(const ScenarioView& s) {
            "peak_rate - peak_rate_difference >= minimum_rate");
   }
   if (1000.0 / p.peak_rate <= p.minimum_interval) {
-    s.fail("motor_units.recruitment.minimum_interval", "the shortest interval is not below the mean interval at the peak rate",
+    s.fail("motor_units.recruitment.minimum_interval",
+           "the shortest interval is not below the mean interval at the peak rate",
            "less than 1 / peak_rate");
   }
   return p;
@@ -122,15 +124,17 @@ double FuglevandRecruitment::maximal_excitation() const {
   return threshold(n_ - 1) + (peak_rate(n_ - 1) - p_.minimum_rate) / p_.gain;
 }
 
-std::vector<double> FuglevandRecruitment::firing_times(int m, const ExcitationProfile& profile, double end_time,
-                                                       std::uint64_t seed) const {
+std::vector<double> FuglevandRecruitment::firing_times(int m, const ExcitationProfile& profile,
+                                                       double end_time, std::uint64_t seed) const {
   // The profile is in fractions of E_max; the MU's threshold in the same fraction.
   const double e_max = maximal_excitation();
   const double level = threshold(m) / e_max;
   const auto index = static_cast<std::uint64_t>(m);
   std::uint64_t counter = 0;  // every draw of this MU advances it: a pure function of (seed, m)
   // Mean ISI [ms]; at the recruitment instant the rate is MFR even if rounding puts E a hair low.
-  auto mean_interval = [&](double t) { return 1000.0 / std::max(rate(m, profile(t) * e_max), p_.minimum_rate); };
+  auto mean_interval = [&](double t) {
+    return 1000.0 / std::max(rate(m, profile(t) * e_max), p_.minimum_rate);
+  };
   auto interval = [&](double t) {
     const double mean = mean_interval(t);
     for (;;) {
@@ -166,7 +170,8 @@ std::vector<double> FuglevandRecruitment::firing_times(int m, const ExcitationPr
 }
 
 std::vector<std::vector<double>> FuglevandRecruitment::firing_times(const ExcitationProfile& profile,
-                                                                    double end_time, std::uint64_t seed) const {
+                                                                    double end_time,
+                                                                    std::uint64_t seed) const {
   std::vector<std::vector<double>> all(static_cast<std::size_t>(n_));
   for (int m = 0; m < n_; ++m) all[static_cast<std::size_t>(m)] = firing_times(m, profile, end_time, seed);
   return all;

@@ -12,7 +12,8 @@ void InnervationParameters::declare(ParameterRegistry& r) {
   r.real("motor_units.innervation.centre", Dimension::fraction, 0.5, Range::between(0.0, 1.0),
          "Middle of the innervation zone along the fibers, as a fraction of their length (0.5: the centre).");
   r.real("motor_units.innervation.spread", Dimension::fraction, 0.1, Range::between(0.0, 1.0),
-         "Width of the innervation zone: junctions scatter uniformly over this fraction of the fiber (opendihu: 10 %).");
+         "Width of the innervation zone: junctions scatter uniformly over this fraction of the fiber "
+         "(opendihu: 10 %).");
 }
 
 InnervationParameters InnervationParameters::from(const ScenarioView& s) {
@@ -31,7 +32,8 @@ double InnervationParameters::junction_fraction(std::uint64_t seed, PetscInt fib
   return std::clamp(centre + spread * (u - 0.5), 0.0, 1.0);
 }
 
-PetscInt InnervationParameters::junction_node(std::uint64_t seed, PetscInt fiber, PetscInt fiber_nodes) const {
+PetscInt InnervationParameters::junction_node(std::uint64_t seed, PetscInt fiber,
+                                              PetscInt fiber_nodes) const {
   const double k = std::round(junction_fraction(seed, fiber) * static_cast<double>(fiber_nodes - 1));
   return std::clamp<PetscInt>(static_cast<PetscInt>(k), 0, fiber_nodes - 1);
 }

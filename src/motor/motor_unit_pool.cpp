@@ -15,17 +15,21 @@ namespace muscle_emg {
 // ---------------------------------------------------------------- parameters
 
 void MotorUnitPoolParameters::declare(ParameterRegistry& r) {
-  r.integer("motor_units.count", 100, Range::between(1, 100000), "Number of motor units n (MU 0 the smallest).");
-  r.integer("motor_units.seed", 1, Range::non_negative(),
-            "Seed of every random draw of the motor layer (territories, fiber draws, spike trains, junctions).");
+  r.integer("motor_units.count", 100, Range::between(1, 100000),
+            "Number of motor units n (MU 0 the smallest).");
+  r.integer(
+      "motor_units.seed", 1, Range::non_negative(),
+      "Seed of every random draw of the motor layer (territories, fiber draws, spike trains, junctions).");
   r.real("motor_units.size_ratio", Dimension::none, 10.0, Range::at_least(1.0),
          "Fibers of the largest over the smallest MU; sizes grow exponentially with the MU index.");
   r.real("motor_units.size_basis", Dimension::none, 0.0, Range::non_negative(),
          "opendihu's basis b (MU m gets a share ~ b^m, opendihu: 1.02); 0 uses size_ratio instead.");
   r.real("motor_units.territory_overlap", Dimension::none, 6.0, Range::between(0.05, 1000.0),
-         "Sum of the territory areas over the cross-section area: how many territories cover a point on average.");
+         "Sum of the territory areas over the cross-section area: how many territories cover a point on "
+         "average.");
   r.string("motor_units.fiber_distribution", std::string(""),
-           "An opendihu MU_fibre_distribution_*.txt file (1-based MU per fiber) replacing the territory assignment; empty: territories.");
+           "An opendihu MU_fibre_distribution_*.txt file (1-based MU per fiber) replacing the territory "
+           "assignment; empty: territories.");
 }
 
 MotorUnitPoolParameters MotorUnitPoolParameters::from(const ScenarioView& s) {
@@ -69,7 +73,8 @@ std::vector<double> MotorUnitPool::relative_sizes(const MotorUnitPoolParameters&
 MotorUnitPool::MotorUnitPool(const MotorUnitPoolParameters& p, const FiberColumns& columns, MPI_Comm comm)
     : comm_(comm), columns_(columns) {
   MUSCLE_EMG_VERIFY(p.count >= 1, "a motor-unit pool needs at least one MU");
-  MUSCLE_EMG_VERIFY(columns.fibers_x >= 2 && columns.fibers_y >= 2, "the fiber grid needs 2 x 2 fibers or more");
+  MUSCLE_EMG_VERIFY(columns.fibers_x >= 2 && columns.fibers_y >= 2,
+                    "the fiber grid needs 2 x 2 fibers or more");
   const std::vector<double> sizes = relative_sizes(p);
   double total = 0.0;
   for (double s : sizes) total += s;
@@ -148,7 +153,8 @@ void MotorUnitPool::assign_by_territories(const MotorUnitPoolParameters& p) {
     std::fill(sums.begin(), sums.end(), 0);
     if (c.owns_first_slice()) {
       for (PetscInt f = 0; f < local; ++f) {
-        const std::size_t a = offsets[static_cast<std::size_t>(f)], b = offsets[static_cast<std::size_t>(f) + 1];
+        const std::size_t a = offsets[static_cast<std::size_t>(f)],
+                          b = offsets[static_cast<std::size_t>(f) + 1];
         double w = 0.0;
         for (std::size_t q = a; q < b; ++q) w += weight[static_cast<std::size_t>(candidates[q])];
         for (std::size_t q = a; q < b; ++q) {
@@ -169,7 +175,8 @@ void MotorUnitPool::assign_by_territories(const MotorUnitPoolParameters& p) {
     for (std::size_t m = 0; m < n; ++m) {
       // A MU whose territory covers no fiber keeps its weight; the growth of one that cannot
       // reach its target (too few fibers in its territory) is bounded.
-      if (expected_counts_[m] > 0.0) weight[m] = std::min(weight[m] * share_[m] * fibers / expected_counts_[m], 1e12);
+      if (expected_counts_[m] > 0.0)
+        weight[m] = std::min(weight[m] * share_[m] * fibers / expected_counts_[m], 1e12);
     }
   }
 
@@ -182,7 +189,8 @@ void MotorUnitPool::assign_by_territories(const MotorUnitPoolParameters& p) {
       double w = 0.0;
       for (std::size_t q = a; q < b; ++q) w += weight[static_cast<std::size_t>(candidates[q])];
       const double u = random_uniform(p.seed, RandomStream::fiber_assignment,
-                                      static_cast<std::uint64_t>(c.natural_index(i, j)), 0) * w;
+                                      static_cast<std::uint64_t>(c.natural_index(i, j)), 0) *
+                       w;
       double cumulative = 0.0;
       int chosen = candidates[b - 1];
       for (std::size_t q = a; q < b; ++q) {
@@ -241,7 +249,8 @@ void MotorUnitPool::describe_assignment() {
         if (m < 0) continue;
         const auto [x, y] = c.logical_position(i, j);
         const MotorUnitTerritory& t = territories_[static_cast<std::size_t>(m)];
-        radius[static_cast<std::size_t>(m)] = std::max(radius[static_cast<std::size_t>(m)], std::hypot(x - t.x, y - t.y));
+        radius[static_cast<std::size_t>(m)] =
+            std::max(radius[static_cast<std::size_t>(m)], std::hypot(x - t.x, y - t.y));
       }
     }
   }

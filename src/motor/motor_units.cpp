@@ -10,27 +10,34 @@ namespace muscle_emg {
 
 void MotorUnitParameters::declare(ParameterRegistry& r) {
   r.boolean("motor_units.enabled", false,
-            "Drive the fibers by a motor-unit pool (recruitment or firing files) instead of the fiber layer's own stimuli.");
+            "Drive the fibers by a motor-unit pool (recruitment or firing files) instead of the fiber "
+            "layer's own stimuli.");
   MotorUnitPoolParameters::declare(r);
   FuglevandParameters::declare(r);
   r.records("motor_units.excitation",
-            "Excitation E(t) as (time, level) points, linear in between, constant outside; two points at one time make a step.");
-  r.real("motor_units.excitation[].time", Dimension::time, std::nullopt, Range::non_negative(), "Time of the point.");
+            "Excitation E(t) as (time, level) points, linear in between, constant outside; two points at one "
+            "time make a step.");
+  r.real("motor_units.excitation[].time", Dimension::time, std::nullopt, Range::non_negative(),
+         "Time of the point.");
   r.real("motor_units.excitation[].level", Dimension::fraction, std::nullopt, Range::between(0.0, 10.0),
          "Excitation in % of the maximal excitation E_max (100 %: every MU at its peak rate).");
   r.choice("motor_units.firings.source", {"recruitment", "csv", "table"}, "recruitment",
-           "Where firings come from: Fuglevand recruitment under motor_units.excitation, a CSV of (mu, time), or an opendihu MU_firing_times table.");
-  r.string("motor_units.firings.file", std::string(""),
-           "The CSV (source csv: lines mu,time with 0-based MU and ms) or the opendihu 0/1 table (source table).");
+           "Where firings come from: Fuglevand recruitment under motor_units.excitation, a CSV of (mu, "
+           "time), or an opendihu MU_firing_times table.");
+  r.string(
+      "motor_units.firings.file", std::string(""),
+      "The CSV (source csv: lines mu,time with 0-based MU and ms) or the opendihu 0/1 table (source table).");
   r.real("motor_units.firings.table_interval", Dimension::time, 10.0, Range::positive(),
          "Time per row of a firing table (opendihu: 1/stimulation_frequency, 10 ms at its usual 100 Hz).");
   r.real("motor_units.firings.table_start", Dimension::time, 0.0, Range::non_negative(),
          "Rows before this time are skipped (opendihu: setSpecificStatesCallEnableBegin).");
-  r.boolean("motor_units.firings.table_repeat", true,
-            "Wrap the table's rows modulo their count, as opendihu does; false: no firings after the last row.");
+  r.boolean(
+      "motor_units.firings.table_repeat", true,
+      "Wrap the table's rows modulo their count, as opendihu does; false: no firings after the last row.");
   InnervationParameters::declare(r);
   r.choice("motor_units.stimulus.kind", {"current", "clamp"}, "current",
-           "What a firing does at each of its fibers' junction nodes: a current pulse of `amplitude`, or Vm clamped at `value`.");
+           "What a firing does at each of its fibers' junction nodes: a current pulse of `amplitude`, or Vm "
+           "clamped at `value`.");
   r.real("motor_units.stimulus.amplitude", Dimension::current_density, 400.0, Range::any(),
          "Current pulse density at the junction node (positive depolarizes).");
   r.real("motor_units.stimulus.value", Dimension::voltage, 20.0, Range::between(-200, 200),
@@ -53,7 +60,9 @@ MotorUnitParameters MotorUnitParameters::from(const ScenarioView& s) {
     p.excitation.push_back({t, points[k].real("level")});
   }
   const std::string source = s.string("motor_units.firings.source");
-  p.source = source == "csv" ? FiringSource::csv : source == "table" ? FiringSource::table : FiringSource::recruitment;
+  p.source = source == "csv"     ? FiringSource::csv
+             : source == "table" ? FiringSource::table
+                                 : FiringSource::recruitment;
   p.firing_file = s.string("motor_units.firings.file");
   p.table_interval = s.real("motor_units.firings.table_interval");
   p.table_start = s.real("motor_units.firings.table_start");
@@ -62,15 +71,17 @@ MotorUnitParameters MotorUnitParameters::from(const ScenarioView& s) {
     s.fail("motor_units.firings.file", "no file for firings.source " + source, "the path of the firing file");
   }
   if (p.enabled && p.source == FiringSource::recruitment && p.excitation.empty()) {
-    s.fail("motor_units.excitation", "no excitation profile: no MU would ever fire",
-           "a list of {time, level} points, e.g. a ramp [{time: 0 ms, level: 0 %}, {time: 1 s, level: 50 %}]");
+    s.fail(
+        "motor_units.excitation", "no excitation profile: no MU would ever fire",
+        "a list of {time, level} points, e.g. a ramp [{time: 0 ms, level: 0 %}, {time: 1 s, level: 50 %}]");
   }
   p.innervation = InnervationParameters::from(s);
   p.stimulus.clamp = s.string("motor_units.stimulus.kind") == "clamp";
   p.stimulus.amplitude = s.real("motor_units.stimulus.amplitude");
   p.stimulus.value = s.real("motor_units.stimulus.value");
-  p.stimulus.duration =
-      p.stimulus.clamp && !s.given("motor_units.stimulus.duration") ? 0.01 : s.real("motor_units.stimulus.duration");
+  p.stimulus.duration = p.stimulus.clamp && !s.given("motor_units.stimulus.duration")
+                            ? 0.01
+                            : s.real("motor_units.stimulus.duration");
   return p;
 }
 
@@ -80,10 +91,13 @@ FiringTimes make_firing_times(const MotorUnitParameters& p, const FuglevandRecru
                               double end_time) {
   const int n = p.pool.count;
   switch (p.source) {
-    case FiringSource::csv: return read_firing_csv(p.firing_file, n, end_time);
+    case FiringSource::csv:
+      return read_firing_csv(p.firing_file, n, end_time);
     case FiringSource::table:
-      return FiringTable::read(p.firing_file).firing_times(n, p.table_interval, p.table_start, end_time, p.table_repeat);
-    case FiringSource::recruitment: break;
+      return FiringTable::read(p.firing_file)
+          .firing_times(n, p.table_interval, p.table_start, end_time, p.table_repeat);
+    case FiringSource::recruitment:
+      break;
   }
   return recruitment.firing_times(ExcitationProfile(p.excitation), end_time, p.pool.seed);
 }
@@ -101,7 +115,8 @@ MotorUnits::MotorUnits(const MotorUnitParameters& parameters, const FiberColumns
   fibers_of_mu_.assign(static_cast<std::size_t>(pool_.count()), {});
   for (PetscInt j = c.box.ys; j < c.box.ys + c.box.ny && c.local_count() > 0; ++j) {
     for (PetscInt i = c.box.xs; i < c.box.xs + c.box.nx; ++i) {
-      const PetscInt k = parameters_.innervation.junction_node(parameters_.pool.seed, c.natural_index(i, j), c.fiber_nodes);
+      const PetscInt k =
+          parameters_.innervation.junction_node(parameters_.pool.seed, c.natural_index(i, j), c.fiber_nodes);
       junction_[static_cast<std::size_t>(c.local_index(i, j))] = k;
       const int mu = pool_.motor_unit_of(i, j);
       if (mu >= 0 && c.owns_node(k)) fibers_of_mu_[static_cast<std::size_t>(mu)].push_back({i, j, k});

@@ -40,11 +40,11 @@ class ParameterRegistry;
 class ScenarioView;
 
 struct MotorUnitPoolParameters {
-  int count = 100;                 ///< number of MUs n
-  std::uint64_t seed = 1;          ///< seed of every random draw of the motor layer
-  double size_ratio = 10.0;        ///< R: fibers of the largest / the smallest MU
-  double size_basis = 0.0;         ///< b > 0: opendihu's basis (size of MU m ~ b^m), replaces R
-  double territory_overlap = 6.0;  ///< sum of territory areas / cross-section area
+  int count = 100;                      ///< number of MUs n
+  std::uint64_t seed = 1;               ///< seed of every random draw of the motor layer
+  double size_ratio = 10.0;             ///< R: fibers of the largest / the smallest MU
+  double size_basis = 0.0;              ///< b > 0: opendihu's basis (size of MU m ~ b^m), replaces R
+  double territory_overlap = 6.0;       ///< sum of territory areas / cross-section area
   std::string fiber_distribution_file;  ///< opendihu MU_fibre_distribution file ("" = territories)
 
   static void declare(ParameterRegistry& registry);

@@ -61,7 +61,8 @@ struct StimulationEvent {
 class MotorUnits {
  public:
   /// Collective on `comm`. `end_time` [ms]: firings are generated over [0, end_time).
-  MotorUnits(const MotorUnitParameters& parameters, const FiberColumns& columns, double end_time, MPI_Comm comm);
+  MotorUnits(const MotorUnitParameters& parameters, const FiberColumns& columns, double end_time,
+             MPI_Comm comm);
 
   const MotorUnitParameters& parameters() const { return parameters_; }
   const MotorUnitPool& pool() const { return pool_; }

@@ -109,7 +109,8 @@ TEST_CASE("motor_units.h5 holds the MU of each fiber in natural order and the fi
   const MeshParameters mp = mesh_parameters(decompositions().back());
   const MuscleMesh mesh(mp, PETSC_COMM_WORLD);
   const MotorUnits units(motor_parameters(), FiberColumns::of(mesh), 300.0, PETSC_COMM_WORLD);
-  const std::string dir = std::string(MUSCLE_EMG_BINARY_DIR) + "/test_output/motor_np" + std::to_string(ranks());
+  const std::string dir =
+      std::string(MUSCLE_EMG_BINARY_DIR) + "/test_output/motor_np" + std::to_string(ranks());
   if (rank() == 0) std::filesystem::create_directories(dir);
   MPI_Barrier(PETSC_COMM_WORLD);
   write_motor_units_h5(dir + "/motor_units.h5", units, mesh.geometry(), PETSC_COMM_WORLD);
@@ -117,50 +118,51 @@ TEST_CASE("motor_units.h5 holds the MU of each fiber in natural order and the fi
 
   // Rank 0 reads the files back; failures are counted (no REQUIRE: the other rank waits in the sum).
   long bad = 0;
-  if (rank() == 0) bad = [&]() -> long {
-    long bad = 0;
-    const MotorUnits reference(motor_parameters(), whole(mp), 300.0, PETSC_COMM_SELF);
-    const hid_t file = H5Fopen((dir + "/motor_units.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (file < 0) return 1;
-    auto read_ints = [&](const char* name) {
-      const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
-      const hid_t space = H5Dget_space(set);
-      std::vector<std::int64_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-      H5Dread(set, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-      H5Sclose(space);
-      H5Dclose(set);
-      return v;
-    };
-    auto read_reals = [&](const char* name) {
-      const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
-      const hid_t space = H5Dget_space(set);
-      std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-      H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-      H5Sclose(space);
-      H5Dclose(set);
-      return v;
-    };
-    const auto mu = read_ints("/fibers/motor_unit");
-    const auto node = read_ints("/fibers/junction_node");
-    if (mu.size() != 19u * 13u || node.size() != mu.size()) return 1;
-    for (PetscInt j = 0; j < 13; ++j) {
-      for (PetscInt i = 0; i < 19; ++i) {
-        bad += mu[static_cast<std::size_t>(i + 19 * j)] != reference.pool().motor_unit_of(i, j);
-        bad += node[static_cast<std::size_t>(i + 19 * j)] != reference.junction_node(i, j);
+  if (rank() == 0)
+    bad = [&]() -> long {
+      long bad = 0;
+      const MotorUnits reference(motor_parameters(), whole(mp), 300.0, PETSC_COMM_SELF);
+      const hid_t file = H5Fopen((dir + "/motor_units.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      if (file < 0) return 1;
+      auto read_ints = [&](const char* name) {
+        const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
+        const hid_t space = H5Dget_space(set);
+        std::vector<std::int64_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+        H5Dread(set, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+        H5Sclose(space);
+        H5Dclose(set);
+        return v;
+      };
+      auto read_reals = [&](const char* name) {
+        const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
+        const hid_t space = H5Dget_space(set);
+        std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+        H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+        H5Sclose(space);
+        H5Dclose(set);
+        return v;
+      };
+      const auto mu = read_ints("/fibers/motor_unit");
+      const auto node = read_ints("/fibers/junction_node");
+      if (mu.size() != 19u * 13u || node.size() != mu.size()) return 1;
+      for (PetscInt j = 0; j < 13; ++j) {
+        for (PetscInt i = 0; i < 19; ++i) {
+          bad += mu[static_cast<std::size_t>(i + 19 * j)] != reference.pool().motor_unit_of(i, j);
+          bad += node[static_cast<std::size_t>(i + 19 * j)] != reference.junction_node(i, j);
+        }
       }
-    }
-    const auto times = read_reals("/firings/time");
-    const auto offsets = read_ints("/firings/offsets");
-    if (offsets.size() != 26u || offsets.back() != static_cast<std::int64_t>(times.size())) return 1;
-    for (std::size_t m = 0; m < 25; ++m) {
-      const std::vector<double> t(times.begin() + offsets[m], times.begin() + offsets[m + 1]);
-      bad += t != reference.firing_times()[m];
-    }
-    bad += read_ints("/motor_units/fiber_count") != reference.pool().fiber_counts();
-    H5Fclose(file);
-    // The CSV reads back to the same firings.
-    bad += read_firing_csv(dir + "/firings.csv", 25, 1e9) != reference.firing_times();
-    return bad;
-  }();
+      const auto times = read_reals("/firings/time");
+      const auto offsets = read_ints("/firings/offsets");
+      if (offsets.size() != 26u || offsets.back() != static_cast<std::int64_t>(times.size())) return 1;
+      for (std::size_t m = 0; m < 25; ++m) {
+        const std::vector<double> t(times.begin() + offsets[m], times.begin() + offsets[m + 1]);
+        bad += t != reference.firing_times()[m];
+      }
+      bad += read_ints("/motor_units/fiber_count") != reference.pool().fiber_counts();
+      H5Fclose(file);
+      // The CSV reads back to the same firings.
+      bad += read_firing_csv(dir + "/firings.csv", 25, 1e9) != reference.firing_times();
+      return bad;
+    }();
   CHECK(sum(bad) == 0);
 }

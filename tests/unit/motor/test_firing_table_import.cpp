@@ -55,16 +55,19 @@ TEST_CASE("a random opendihu-format table reproduces every firing it encodes", "
   std::string text;
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < columns; ++c) {
-      const bool fire = random_uniform(99, RandomStream::firing, static_cast<std::uint64_t>(r), static_cast<std::uint64_t>(c)) < 0.1;
+      const bool fire = random_uniform(99, RandomStream::firing, static_cast<std::uint64_t>(r),
+                                       static_cast<std::uint64_t>(c)) < 0.1;
       text += (c ? " " : "") + std::string(fire ? "1" : "0");
     }
     text += "\n";
   }
-  const FiringTimes times = FiringTable::read(temporary("table.txt", text)).firing_times(columns, 2.5, 0.0, 1e9, false);
+  const FiringTimes times =
+      FiringTable::read(temporary("table.txt", text)).firing_times(columns, 2.5, 0.0, 1e9, false);
   for (int c = 0; c < columns; ++c) {
     std::vector<double> expected;
     for (int r = 0; r < rows; ++r) {
-      if (random_uniform(99, RandomStream::firing, static_cast<std::uint64_t>(r), static_cast<std::uint64_t>(c)) < 0.1) {
+      if (random_uniform(99, RandomStream::firing, static_cast<std::uint64_t>(r),
+                         static_cast<std::uint64_t>(c)) < 0.1) {
         expected.push_back(2.5 * r);
       }
     }
@@ -81,7 +84,8 @@ TEST_CASE("malformed firing tables are input errors", "[motor]") {
 TEST_CASE("an opendihu fiber distribution assigns the local fibers", "[motor]") {
   // The file, 1-based MUs of fibers i + 5 j; 5 means none.
   const std::vector<int> file{1, 2, 2, 3, 1, 4, 4, 2, 3, 3, 1, 2, 5, 4, 2, 3, 1, 1, 4, 4, 2, 3, 3, 4, 1};
-  const auto whole = read_fiber_distribution(data + "MU_fibre_distribution_5x5.txt", grid(5, 5, 0, 0, 5, 5), 4);
+  const auto whole =
+      read_fiber_distribution(data + "MU_fibre_distribution_5x5.txt", grid(5, 5, 0, 0, 5, 5), 4);
   REQUIRE(whole.size() == 25);
   for (std::size_t f = 0; f < 25; ++f) CHECK(whole[f] == (file[f] == 5 ? -1 : file[f] - 1));
   // A rank owning the box i in [2, 5), j in [1, 4) reads only its own fibers.
@@ -94,9 +98,11 @@ TEST_CASE("an opendihu fiber distribution assigns the local fibers", "[motor]") 
     }
   }
   // A larger grid wraps the list (opendihu: fiber f takes entry f mod 25).
-  const auto wrapped = read_fiber_distribution(data + "MU_fibre_distribution_5x5.txt", grid(7, 7, 0, 0, 7, 7), 4);
+  const auto wrapped =
+      read_fiber_distribution(data + "MU_fibre_distribution_5x5.txt", grid(7, 7, 0, 0, 7, 7), 4);
   for (std::size_t f = 0; f < 49; ++f) CHECK(wrapped[f] == (file[f % 25] == 5 ? -1 : file[f % 25] - 1));
-  CHECK_THROWS_AS(read_fiber_distribution(data + "MU_fibre_distribution_5x5.txt", grid(5, 5, 0, 0, 5, 5), 3), InputError);
+  CHECK_THROWS_AS(read_fiber_distribution(data + "MU_fibre_distribution_5x5.txt", grid(5, 5, 0, 0, 5, 5), 3),
+                  InputError);
 }
 
 TEST_CASE("the firing CSV round-trips MU indices and times", "[motor]") {

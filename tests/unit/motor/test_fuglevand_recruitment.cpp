@@ -39,7 +39,8 @@ TEST_CASE("thresholds, peak rates and maximal excitation follow Fuglevand 1993",
   const FuglevandRecruitment model(FuglevandParameters{}, 100);
   CHECK(model.threshold(0) == Approx(std::pow(30.0, 0.01)));
   CHECK(model.threshold(99) == Approx(30.0));
-  for (int m = 1; m < 100; ++m) CHECK(model.threshold(m) / model.threshold(m - 1) == Approx(std::exp(std::log(30.0) / 100)));
+  for (int m = 1; m < 100; ++m)
+    CHECK(model.threshold(m) / model.threshold(m - 1) == Approx(std::exp(std::log(30.0) / 100)));
   CHECK(model.peak_rate(99) == Approx(25.0));
   CHECK(model.peak_rate(0) == Approx(35.0 - 10.0 * std::pow(30.0, 0.01) / 30.0));
   CHECK(model.maximal_excitation() == Approx(47.0));
@@ -84,7 +85,8 @@ TEST_CASE("recruitment order follows size: the smallest MU first", "[motor]") {
   }
 }
 
-TEST_CASE("at constant excitation each recruited MU fires at the model rate with the requested CV", "[motor]") {
+TEST_CASE("at constant excitation each recruited MU fires at the model rate with the requested CV",
+          "[motor]") {
   const int n = 100;
   FuglevandParameters p;
   p.isi_cv = 0.2;
@@ -130,10 +132,12 @@ TEST_CASE("no MU fires above its peak rate, even when over-excited", "[motor]") 
   }
 }
 
-TEST_CASE("spikes fall only where the excitation is above threshold, and follow a step with random phase", "[motor]") {
+TEST_CASE("spikes fall only where the excitation is above threshold, and follow a step with random phase",
+          "[motor]") {
   const FuglevandRecruitment model(FuglevandParameters{}, 40);
   // Ramp up, plateau, ramp down, then a step back up.
-  const ExcitationProfile e({{0.0, 0.0}, {1000.0, 0.5}, {3000.0, 0.5}, {4000.0, 0.0}, {5000.0, 0.0}, {5000.0, 0.4}});
+  const ExcitationProfile e(
+      {{0.0, 0.0}, {1000.0, 0.5}, {3000.0, 0.5}, {4000.0, 0.0}, {5000.0, 0.0}, {5000.0, 0.4}});
   const auto trains = model.firing_times(e, 7000.0, 21);
   std::vector<double> after_step;
   for (int m = 0; m < 40; ++m) {

@@ -54,7 +54,7 @@ TEST_CASE("inconsistent motor-unit keys are located input errors", "[motor]") {
   CHECK_THROWS_AS(parse("motor_units: {enabled: true}\n"), InputError);  // no excitation
   CHECK_THROWS_AS(parse("motor_units:\n  excitation: [{time: 5 ms, level: 1 %}, {time: 1 ms, level: 2 %}]\n"),
                   InputError);
-  CHECK_THROWS_AS(parse("motor_units: {firings: {source: csv}}\n"), InputError);  // no file
+  CHECK_THROWS_AS(parse("motor_units: {firings: {source: csv}}\n"), InputError);           // no file
   CHECK_THROWS_AS(parse("motor_units: {recruitment: {peak_rate: 15 Hz}}\n"), InputError);  // PFR_n < MFR
   CHECK_THROWS_AS(parse("motor_units: {innervation: {centre: 0.98}}\n"), InputError);
   CHECK_THROWS_AS(parse("motor_units: {size_ratio: 5, size_basis: 1.02}\n"), InputError);

@@ -32,7 +32,8 @@ TEST_CASE("MU sizes grow exponentially with the requested ratio or basis", "[mot
   const auto sizes = MotorUnitPool::relative_sizes(parameters(50, 10.0));
   REQUIRE(sizes.size() == 50);
   CHECK(sizes.back() / sizes.front() == Approx(10.0).epsilon(1e-12));
-  for (std::size_t m = 1; m < sizes.size(); ++m) CHECK(sizes[m] / sizes[m - 1] == Approx(std::pow(10.0, 1.0 / 49)));
+  for (std::size_t m = 1; m < sizes.size(); ++m)
+    CHECK(sizes[m] / sizes[m - 1] == Approx(std::pow(10.0, 1.0 / 49)));
   MotorUnitPoolParameters b = parameters(100, 10.0);
   b.size_basis = 1.02;  // opendihu's basis replaces the ratio
   const auto basis_sizes = MotorUnitPool::relative_sizes(b);
@@ -91,7 +92,8 @@ TEST_CASE("territories are compact: a MU's fibers lie within its radius of its c
       if (std::hypot(x - t.x, y - t.y) <= t.radius) continue;
       // Only a fiber that no territory covers may lie outside its MU's territory.
       ++outside;
-      for (const MotorUnitTerritory& other : territories) REQUIRE(std::hypot(x - other.x, y - other.y) > other.radius);
+      for (const MotorUnitTerritory& other : territories)
+        REQUIRE(std::hypot(x - other.x, y - other.y) > other.radius);
     }
   }
   CHECK(outside == pool.uncovered_fibers());
@@ -108,7 +110,8 @@ TEST_CASE("territories overlap: neighbouring fibers mostly belong to different M
   const MotorUnitPool pool(parameters(100, 10.0), c, PETSC_COMM_SELF);
   int same = 0, pairs = 0;
   for (PetscInt j = 0; j < c.fibers_y; ++j) {
-    for (PetscInt i = 0; i + 1 < c.fibers_x; ++i, ++pairs) same += pool.motor_unit_of(i, j) == pool.motor_unit_of(i + 1, j);
+    for (PetscInt i = 0; i + 1 < c.fibers_x; ++i, ++pairs)
+      same += pool.motor_unit_of(i, j) == pool.motor_unit_of(i + 1, j);
   }
   // With about 6 territories over each point, a neighbour shares the MU roughly 1 time in 6
   // (more for the large MUs); a non-overlapping tiling would give ~90 %.

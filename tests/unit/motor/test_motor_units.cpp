@@ -81,7 +81,8 @@ TEST_CASE("every firing of a MU stimulates all its local fibers at their junctio
     if (e > 0) CHECK(events[e - 1].time <= ev.time);
     ++fibers_per_firing[{ev.mu, ev.time}];
   }
-  for (const auto& [key, n] : fibers_per_firing) CHECK(n == units.pool().fiber_counts()[static_cast<std::size_t>(key.first)]);
+  for (const auto& [key, n] : fibers_per_firing)
+    CHECK(n == units.pool().fiber_counts()[static_cast<std::size_t>(key.first)]);
   // A window holds exactly the events of its firings.
   const auto window = units.events_between(100.0, 200.0);
   std::size_t in_window = 0;
@@ -95,7 +96,7 @@ TEST_CASE("a rank that does not own a fiber's junction node gets none of its eve
   p.source = FiringSource::csv;
   p.firing_file = std::string(MUSCLE_EMG_SOURCE_DIR) + "/tests/data/firings_sample.csv";
   p.innervation.spread = 0.0;  // every junction at node 30 of 61
-  const MotorUnits low(p, columns(7, 7, 61, 0, 30), 300.0, PETSC_COMM_SELF);   // nodes 0..29
+  const MotorUnits low(p, columns(7, 7, 61, 0, 30), 300.0, PETSC_COMM_SELF);    // nodes 0..29
   const MotorUnits high(p, columns(7, 7, 61, 30, 31), 300.0, PETSC_COMM_SELF);  // nodes 30..60
   CHECK(low.events_between(0.0, 300.0).empty());
   const auto events = high.events_between(0.0, 300.0);
