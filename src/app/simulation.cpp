@@ -10,6 +10,7 @@
 #include "muscle_emg/app/scenario_keys.hpp"
 #include "muscle_emg/io/grid_series.hpp"
 #include "muscle_emg/io/motor_unit_record.hpp"
+#include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/io/run_report.hpp"
 #include "muscle_emg/util/error.hpp"
 #include "muscle_emg/util/phase_timer.hpp"
@@ -29,6 +30,7 @@ void RunParameters::declare(ParameterRegistry& r) {
   r.string("output.directory", std::string("output"), "Output directory (the command line's --output wins).");
   r.boolean("output.fibers", true, "Write fibers.h5/.xdmf (node fields on every fiber).");
   r.boolean("output.volume", true, "Write volume.h5/.xdmf (node fields on the 3D mesh).");
+  r.boolean("output.gates", false, "Write the gating states m, h, n into fibers.h5 beside Vm.");
 }
 
 RunParameters RunParameters::from(const ScenarioView& s) {
@@ -38,7 +40,18 @@ RunParameters RunParameters::from(const ScenarioView& s) {
   p.directory = s.string("output.directory");
   p.write_fibers = s.boolean("output.fibers");
   p.write_volume = s.boolean("output.volume");
+  p.write_gates = s.boolean("output.gates");
   if (p.directory.empty()) s.fail("output.directory", "empty directory name", "a path");
+  return p;
+}
+
+FiberModelParameters FiberModelParameters::from(const ScenarioView& s, const MeshParameters& mesh) {
+  FiberModelParameters p;
+  p.cell = HodgkinHuxleyParameters::from(s);
+  p.diffusion = MonodomainParameters::from(s);
+  p.splitting = SplittingParameters::from(s);
+  p.stimuli = StimuliParameters::from(s, mesh.fibers_x, mesh.fibers_y);
+  p.probes = ProbeParameters::from(s, mesh.fibers_x, mesh.fibers_y);
   return p;
 }
 
@@ -86,6 +99,7 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
       scenario_(Scenario::from_file(command_line.scenario_file, command_line.overrides, scenario_registry())),
       mesh_parameters_(MeshParameters::from(scenario_)),
       run_parameters_(RunParameters::from(scenario_)),
+      fiber_parameters_(FiberModelParameters::from(scenario_, mesh_parameters_)),
       motor_parameters_(MotorUnitParameters::from(scenario_)) {
   MPI_Comm_size(comm, &ranks_);
   if (!command_line.output_dir.empty()) run_parameters_.directory = command_line.output_dir;
@@ -167,8 +181,30 @@ void Simulation::run() {
     log.info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv", motor_units->pool().count()));
   }
 
-  // Until the physics lands, an analytic pattern exercises the writers: a pulse leaving the
-  // fibers' middle towards both ends at 4 m/s, Vm = -75 + 100 exp(-((|z - L/2| - v t)/w)^2).
+  // The fibers: stimuli scheduled on each rank's own nodes, all nodes at rest at t = 0.
+  std::unique_ptr<Stimulation> stimulation;
+  std::unique_ptr<OperatorSplitting> fibers;
+  {
+    auto scope = timer.scope("init");
+    stimulation = std::make_unique<Stimulation>(mesh->fiber_box());
+    stimulation->schedule(fiber_parameters_.stimuli, mesh->sizes().fiber_nodes);
+    fibers = std::make_unique<OperatorSplitting>(mesh->fiber_dm(), fiber_parameters_.cell, fiber_parameters_.diffusion,
+                                                 fiber_parameters_.splitting, *stimulation, &timer);
+  }
+  // Motor units drive the fibers: each firing stimulates its MU's fibers at their junctions,
+  // handed to the Stimulation in windows ahead of the time loop.
+  std::unique_ptr<MotorUnitStimulation> motor_stimulation;
+  if (motor_units) motor_stimulation = std::make_unique<MotorUnitStimulation>(*motor_units, *stimulation);
+  constexpr double motor_window = 1.0;  // [ms]
+  auto stimulate = [&](double t_next) {
+    while (motor_stimulation && motor_stimulation->scheduled_until() <= t_next) {
+      motor_stimulation->schedule_until(motor_stimulation->scheduled_until() + motor_window);
+    }
+  };
+  FiberProbes probes(fiber_parameters_.probes, mesh->fiber_dm());
+
+  // Until the 3D solve lands, an analytic pattern exercises the volume writer: a pulse leaving
+  // the middle towards both ends at 4 m/s, Vm = -75 + 100 exp(-((|z - L/2| - v t)/w)^2).
   const double L = mesh_parameters_.geometry.length;
   auto pattern = [L](double z, double t) {
     const double v = 0.4, w = 0.05 * L;  // [cm/ms], [cm]
@@ -184,8 +220,7 @@ void Simulation::run() {
   };
 
   std::unique_ptr<GridSeries> fibers_out, volume_out;
-  PetscVec fiber_vm, volume_vm;
-  MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh->fiber_dm(), fiber_vm.out()));
+  PetscVec volume_vm;
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh->volume_dm(), volume_vm.out()));
   {
     auto scope = timer.scope("output");
@@ -202,18 +237,51 @@ void Simulation::run() {
       volume_out->write_cell_field("tissue", tissue, 1);
     }
   }
-
-  const auto steps = static_cast<long>(std::llround(run_parameters_.end_time / run_parameters_.output_interval));
-  for (long s = 0; s <= steps; ++s) {
-    const double t = std::min(run_parameters_.end_time, s * run_parameters_.output_interval);
+  auto write = [&](double t) {
     auto scope = timer.scope("output");
-    fill(mesh->fiber_dm(), fiber_vm, t);
+    if (fibers_out) {
+      std::vector<GridSeries::Field> fields{{"Vm", fibers->vm(), 1}};
+      if (run_parameters_.write_gates) {
+        for (int g = 1; g <= 3; ++g) fields.push_back({std::string(1, "Vmhn"[g]), fibers->state(g), 1});
+      }
+      fibers_out->write_step(t, fields);
+    }
     fill(mesh->volume_dm(), volume_vm, t);
-    if (fibers_out) fibers_out->write_step(t, {{"Vm", fiber_vm, 1}});
     if (volume_out) volume_out->write_step(t, {{"Vm", volume_vm, 1}});
+  };
+
+  // The time loop, one splitting step at a time: stimulate, react (0D), diffuse (1D), and
+  // write every output interval.
+  const double dt = fiber_parameters_.splitting.dt_splitting;
+  // Output times and the end fall on the nearest splitting step (the end on the next one),
+  // each written with its true time.
+  const auto steps = static_cast<long>(std::ceil(run_parameters_.end_time / dt - 1e-9));
+  auto output_step = [&](long k) { return std::llround(static_cast<double>(k) * run_parameters_.output_interval / dt); };
+  long outputs = 1;
+  log.info(fmt::format("fibers: {} splitting, dt_0D {:g} us, dt_1D {:g} us, dt {:g} us, {} steps",
+                       fiber_parameters_.splitting.scheme == SplittingParameters::Scheme::strang ? "Strang" : "Godunov",
+                       1e3 * fiber_parameters_.splitting.dt_0d, 1e3 * fiber_parameters_.splitting.dt_1d, 1e3 * dt, steps));
+  probes.record(0.0, fibers->vm());
+  write(0.0);
+  try {
+    for (long n = 1; n <= steps; ++n) {
+      stimulate(fibers->time() + dt);  // motor-unit firings of the coming step
+      fibers->step();                  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
+      probes.record(fibers->time(), fibers->vm());
+      if (n >= output_step(outputs) || n == steps) {
+        write(fibers->time());
+        if (outputs % 10 == 0) log.info(fmt::format("t = {:g} ms", fibers->time()));
+        while (output_step(outputs) <= n) ++outputs;
+      }
+    }
+    fibers->check_blowup();
+  } catch (const RuntimeError&) {
+    probes.write(dir, comm_);  // the traces up to a blow-up are what its user needs
+    throw;
   }
   {
     auto scope = timer.scope("output");
+    probes.write(dir, comm_);
     fibers_out.reset();
     volume_out.reset();
   }
@@ -230,6 +298,11 @@ void Simulation::run() {
                      {"1D", m.fiber_grid_nodes()}, {"3D", m.volume_nodes()}};
   summary["phase_seconds"] = phase_summary(timer, comm_);
   summary["peak_memory_bytes"] = reduce_stats(peak_memory_bytes(), comm_);
+  const bool cg = fiber_parameters_.diffusion.solver == MonodomainParameters::Solver::petsc_cg;
+  summary["fiber"] = {{"solver", cg ? "petsc_cg" : "thomas"},
+                      {"splitting_steps", fibers->steps()},
+                      {"iterations_last_1d_solve", fibers->diffusion().last_iterations()},
+                      {"bytes_per_node", fibers->bytes_per_node()}};
   write_json(dir + "/summary.json", summary, comm_);
   for (const auto& [phase, stats] : summary["phase_seconds"].items()) {
     log.info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));

@@ -5,4 +5,5 @@ target_sources(muscle_emg_core PRIVATE
   fuglevand_recruitment.cpp
   innervation_zone.cpp
   motor_unit_pool.cpp
+  motor_unit_stimulation.cpp
   motor_units.cpp)

@@ -42,7 +42,10 @@ void MotorUnitParameters::declare(ParameterRegistry& r) {
          "Current pulse density at the junction node (positive depolarizes).");
   r.real("motor_units.stimulus.value", Dimension::voltage, 20.0, Range::between(-200, 200),
          "Clamp potential at the junction node (opendihu: 20 mV).");
-  r.real("motor_units.stimulus.duration", Dimension::time, 0.1, Range::positive(),
+  r.integer("motor_units.stimulus.nodes", 5, Range::between(1, 1000),
+            "Consecutive fiber nodes stimulated, centred at the junction node (opendihu: 3; the defaults "
+            "excite fibers of 100-170 um elements).");
+  r.real("motor_units.stimulus.duration", Dimension::time, 0.25, Range::positive(),
          "Duration of the pulse or clamp (a clamp without it lasts 0.01 ms, as in opendihu).");
 }
 
@@ -79,6 +82,7 @@ MotorUnitParameters MotorUnitParameters::from(const ScenarioView& s) {
   p.stimulus.clamp = s.string("motor_units.stimulus.kind") == "clamp";
   p.stimulus.amplitude = s.real("motor_units.stimulus.amplitude");
   p.stimulus.value = s.real("motor_units.stimulus.value");
+  p.stimulus.nodes = static_cast<int>(s.integer("motor_units.stimulus.nodes"));
   p.stimulus.duration = p.stimulus.clamp && !s.given("motor_units.stimulus.duration")
                             ? 0.01
                             : s.real("motor_units.stimulus.duration");
@@ -119,9 +123,17 @@ MotorUnits::MotorUnits(const MotorUnitParameters& parameters, const FiberColumns
           parameters_.innervation.junction_node(parameters_.pool.seed, c.natural_index(i, j), c.fiber_nodes);
       junction_[static_cast<std::size_t>(c.local_index(i, j))] = k;
       const int mu = pool_.motor_unit_of(i, j);
-      if (mu >= 0 && c.owns_node(k)) fibers_of_mu_[static_cast<std::size_t>(mu)].push_back({i, j, k});
+      const auto [first, last] = stimulated_nodes(k);
+      const bool owns_some = first < c.box.zs + c.box.nz && last >= c.box.zs;
+      if (mu >= 0 && owns_some) fibers_of_mu_[static_cast<std::size_t>(mu)].push_back({i, j, k});
     }
   }
+}
+
+std::array<PetscInt, 2> MotorUnits::stimulated_nodes(PetscInt k) const {
+  const PetscInt n = std::min<PetscInt>(parameters_.stimulus.nodes, columns().fiber_nodes);
+  const PetscInt first = std::clamp<PetscInt>(k - (n - 1) / 2, 0, columns().fiber_nodes - n);
+  return {first, first + n - 1};
 }
 
 std::vector<StimulationEvent> MotorUnits::events_between(double t0, double t1) const {

@@ -11,6 +11,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,7 +31,8 @@ struct MotorStimulus {
   bool clamp = false;        ///< false: current pulse of `amplitude`; true: Vm held at `value`
   double amplitude = 400.0;  ///< [uA/cm^2] current density (positive depolarizes)
   double value = 20.0;       ///< [mV] clamp potential (opendihu: 20 mV)
-  double duration = 0.1;     ///< [ms] (a clamp given no duration lasts 0.01 ms, as in opendihu)
+  double duration = 0.25;    ///< [ms] (a clamp given no duration lasts 0.01 ms, as in opendihu)
+  int nodes = 5;             ///< consecutive fiber nodes centred at the junction
 };
 
 struct MotorUnitParameters {
@@ -76,9 +78,13 @@ class MotorUnits {
   }
   /// Junction nodes of the local columns, i fastest.
   const std::vector<PetscInt>& local_junction_nodes() const { return junction_; }
+  /// The fiber nodes {first, last} a firing stimulates around junction node k: `stimulus.nodes`
+  /// consecutive nodes centred at k, shifted to stay on the fiber.
+  std::array<PetscInt, 2> stimulated_nodes(PetscInt k) const;
 
-  /// The stimulations in [t0, t1) of the local fibers whose junction node this rank owns
-  /// (each event on exactly one rank), sorted by time, then MU, then j, then i. Not collective.
+  /// The stimulations in [t0, t1) of the local fibers of which this rank owns a stimulated node
+  /// (with stimulus.nodes = 1: the junction node, so each event is on exactly one rank), sorted
+  /// by time, then MU, then j, then i. Not collective.
   std::vector<StimulationEvent> events_between(double t0, double t1) const;
 
  private:
@@ -90,7 +96,7 @@ class MotorUnits {
   FuglevandRecruitment recruitment_;
   FiringTimes firing_times_;
   std::vector<PetscInt> junction_;
-  std::vector<std::vector<LocalFiber>> fibers_of_mu_;  // local fibers with an owned junction node
+  std::vector<std::vector<LocalFiber>> fibers_of_mu_;  // local fibers with an owned stimulated node
 };
 
 }  // namespace muscle_emg

@@ -89,19 +89,27 @@ TEST_CASE("the same seed gives the same pool, firings and junctions on any ranks
     }
     CHECK(sum(mismatches) == 0);
 
-    // Every event of the reference lands on exactly one rank, the one owning its junction.
-    const auto all = reference.events_between(0.0, 300.0);
-    const auto mine = distributed.events_between(0.0, 300.0);
-    std::vector<StimulationEvent> expected;
-    for (const auto& e : all) {
-      if (e.i >= c.box.xs && e.i < c.box.xs + c.box.nx && e.j >= c.box.ys && e.j < c.box.ys + c.box.ny &&
-          c.owns_node(e.k) && c.local_count() > 0) {
-        expected.push_back(e);
+    // Every event of the reference lands on the ranks owning a node of its stimulated span:
+    // with one node (the junction) on exactly one rank.
+    for (const int nodes : {1, 3}) {
+      MotorUnitParameters mp_nodes = motor_parameters();
+      mp_nodes.stimulus.nodes = nodes;
+      const MotorUnits spread(mp_nodes, FiberColumns::of(mesh), 300.0, PETSC_COMM_WORLD);
+      const MotorUnits single(mp_nodes, whole(mp), 300.0, PETSC_COMM_SELF);
+      const auto all = single.events_between(0.0, 300.0);
+      const auto mine = spread.events_between(0.0, 300.0);
+      std::vector<StimulationEvent> expected;
+      for (const auto& e : all) {
+        const auto [first, last] = single.stimulated_nodes(e.k);
+        if (c.local_count() > 0 && e.i >= c.box.xs && e.i < c.box.xs + c.box.nx && e.j >= c.box.ys &&
+            e.j < c.box.ys + c.box.ny && first < c.box.zs + c.box.nz && last >= c.box.zs) {
+          expected.push_back(e);
+        }
       }
+      CHECK(sum(mine != expected) == 0);
+      if (nodes == 1) CHECK(sum(static_cast<long>(mine.size())) == static_cast<long>(all.size()));
+      CHECK(all.size() > 100);
     }
-    CHECK(sum(mine != expected) == 0);
-    CHECK(sum(static_cast<long>(mine.size())) == static_cast<long>(all.size()));
-    CHECK(all.size() > 100);
   }
 }
 

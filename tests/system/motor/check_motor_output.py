@@ -26,7 +26,7 @@ def read(run):
 
 
 reference = read(runs[0])
-n, fibers, nodes, length = 30, 31 * 31, 61, 2.0
+n, fibers, nodes, length = 30, 13 * 13, 7, 2.0
 mu = reference["/fibers/motor_unit"]
 check(mu.shape == (fibers,), "one MU entry per fiber")
 check(mu.min() >= 0 and mu.max() < n, "every fiber has exactly one MU in 0..n-1")
@@ -44,7 +44,7 @@ firsts = []
 for m in range(n):
     t = times[offsets[m]:offsets[m + 1]]
     check(np.all(owner[offsets[m]:offsets[m + 1]] == m), "motor_unit column of MU %d" % m)
-    check(np.all(np.diff(t) > 0) and (len(t) == 0 or (t[0] >= 0 and t[-1] < 600)), "sorted times of MU %d" % m)
+    check(np.all(np.diff(t) > 0) and (len(t) == 0 or (t[0] >= 0 and t[-1] < 300)), "sorted times of MU %d" % m)
     if len(t):
         firsts.append(t[0])
 check(len(firsts) > 20 and np.all(np.diff(firsts) > 0), "recruitment order by size")

@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// The motor units drive the fibers: every firing of MU m schedules the MU stimulus protocol
+/// (`motor_units.stimulus`: a current pulse or a voltage clamp) at the nodes around the junction
+/// of each fiber of m, through the fiber layer's Stimulation (which owns the pulses and clamps).
+/// Events are handed over ahead of the simulation time in windows, so that a long run never
+/// holds all its stimulations at once.
+
+#include "muscle_emg/fiber/stimulation.hpp"
+#include "muscle_emg/motor/motor_units.hpp"
+
+namespace muscle_emg {
+
+/// The fiber layer's protocol for a MU firing.
+StimulusProtocol stimulus_protocol(const MotorStimulus& stimulus);
+
+class MotorUnitStimulation {
+ public:
+  /// Not collective. Registers the MU protocol with `stimulation`; both must outlive this.
+  MotorUnitStimulation(const MotorUnits& units, Stimulation& stimulation);
+
+  /// Not collective. Schedules the firings with start times in [scheduled_until(), t) on this
+  /// rank's stimulated nodes; returns how many node stimuli. Call it before the step that
+  /// reaches t.
+  std::size_t schedule_until(double t);
+  double scheduled_until() const { return scheduled_until_; }
+
+ private:
+  const MotorUnits& units_;
+  Stimulation& stimulation_;
+  int protocol_ = 0;
+  double scheduled_until_ = 0.0;
+};
+
+}  // namespace muscle_emg
