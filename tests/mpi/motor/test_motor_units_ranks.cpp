@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "muscle_emg/io/motor_unit_record.hpp"
+#include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/motor/motor_units.hpp"
 
 using namespace muscle_emg;
@@ -108,6 +109,11 @@ TEST_CASE("the same seed gives the same pool, firings and junctions on any ranks
       }
       CHECK(sum(mine != expected) == 0);
       if (nodes == 1) CHECK(sum(static_cast<long>(mine.size())) == static_cast<long>(all.size()));
+      // Handed to the fiber layer, every stimulated node is scheduled once over all ranks.
+      Stimulation stimulation(mesh.fiber_box());
+      MotorUnitStimulation hookup(spread, stimulation);
+      const auto scheduled = static_cast<long>(hookup.schedule_until(150.0) + hookup.schedule_until(300.0));
+      CHECK(sum(scheduled) == nodes * static_cast<long>(all.size()));
       CHECK(all.size() > 100);
     }
   }
