@@ -5,6 +5,7 @@
 #include "muscle_emg/mesh/muscle_mesh.hpp"
 #include "muscle_emg/volume/electrodes.hpp"
 #include "muscle_emg/volume/extracellular_potential.hpp"
+#include "muscle_emg/motor/motor_units.hpp"
 
 namespace muscle_emg {
 
@@ -20,6 +21,7 @@ const ParameterRegistry& scenario_registry() {
     ProbeParameters::declare(r);
     VolumeParameters::declare(r);
     ElectrodeParameters::declare(r);
+    MotorUnitParameters::declare(r);
     return r;
   }();
   return registry;

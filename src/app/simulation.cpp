@@ -10,6 +10,8 @@
 #include "muscle_emg/app/scenario_keys.hpp"
 #include "muscle_emg/io/emg_file.hpp"
 #include "muscle_emg/io/grid_series.hpp"
+#include "muscle_emg/io/motor_unit_record.hpp"
+#include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/io/run_report.hpp"
 #include "muscle_emg/util/error.hpp"
 #include "muscle_emg/util/phase_timer.hpp"
@@ -130,7 +132,8 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
       run_parameters_(RunParameters::from(scenario_)),
       fiber_parameters_(FiberModelParameters::from(scenario_, mesh_parameters_)),
       volume_parameters_(VolumeParameters::from(scenario_)),
-      electrode_parameters_(ElectrodeParameters::from(scenario_)) {
+      electrode_parameters_(ElectrodeParameters::from(scenario_)),
+      motor_parameters_(MotorUnitParameters::from(scenario_)) {
   MPI_Comm_size(comm, &ranks_);
   if (!command_line.output_dir.empty()) run_parameters_.directory = command_line.output_dir;
   int planned_ranks = ranks_;
@@ -198,6 +201,18 @@ void Simulation::run() {
     mesh = std::make_unique<MuscleMesh>(mesh_parameters_, comm_);
     log.info("decomposition " + mesh->decomposition().text());
   }
+  std::unique_ptr<MotorUnits> motor_units;
+  if (motor_parameters_.enabled) {
+    {
+      auto scope = timer.scope("init");
+      motor_units = std::make_unique<MotorUnits>(motor_parameters_, FiberColumns::of(*mesh),
+                                                 run_parameters_.end_time, comm_);
+    }
+    auto scope = timer.scope("output");
+    write_motor_units_h5(dir + "/motor_units.h5", *motor_units, mesh->geometry(), comm_);
+    write_firings_csv(dir + "/firings.csv", motor_units->firing_times(), comm_);
+    log.info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv", motor_units->pool().count()));
+  }
 
   // The fibers: stimuli scheduled on each rank's own nodes, all nodes at rest at t = 0.
   std::unique_ptr<Stimulation> stimulation;
@@ -209,6 +224,16 @@ void Simulation::run() {
     fibers = std::make_unique<OperatorSplitting>(mesh->fiber_dm(), fiber_parameters_.cell, fiber_parameters_.diffusion,
                                                  fiber_parameters_.splitting, *stimulation, &timer);
   }
+  // Motor units drive the fibers: each firing stimulates its MU's fibers at their junctions,
+  // handed to the Stimulation in windows ahead of the time loop.
+  std::unique_ptr<MotorUnitStimulation> motor_stimulation;
+  if (motor_units) motor_stimulation = std::make_unique<MotorUnitStimulation>(*motor_units, *stimulation);
+  constexpr double motor_window = 1.0;  // [ms]
+  auto stimulate = [&](double t_next) {
+    while (motor_stimulation && motor_stimulation->scheduled_until() <= t_next) {
+      motor_stimulation->schedule_until(motor_stimulation->scheduled_until() + motor_window);
+    }
+  };
   FiberProbes probes(fiber_parameters_.probes, mesh->fiber_dm());
 
   std::unique_ptr<EmgPhase> emg;
@@ -272,7 +297,8 @@ void Simulation::run() {
     solve_phi_e(0.0);
     write(0.0);
     for (long n = 1; n <= steps; ++n) {
-      fibers->step();  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
+      stimulate(fibers->time() + dt);  // motor-unit firings of the coming step
+      fibers->step();                  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
       probes.record(fibers->time(), fibers->vm());
       if (n >= solve_step(solves)) {
         solve_phi_e(fibers->time());

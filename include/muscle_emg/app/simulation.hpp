@@ -16,6 +16,7 @@
 #include "muscle_emg/fiber/stimulation.hpp"
 #include "muscle_emg/io/fiber_probes.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
+#include "muscle_emg/motor/motor_units.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
 #include "muscle_emg/volume/electrodes.hpp"
 #include "muscle_emg/volume/extracellular_potential.hpp"
@@ -69,6 +70,7 @@ class Simulation {
   FiberModelParameters fiber_parameters_;
   VolumeParameters volume_parameters_;
   ElectrodeParameters electrode_parameters_;
+  MotorUnitParameters motor_parameters_;
   int ranks_ = 1;
   Decomposition decomposition_;
 };
