@@ -1,25 +1,29 @@
-# A small cuboid muscle that runs on 2 ranks in seconds: the default of ./scripts/demo.
-# The model's defaults (Am 500 1/cm, Cm 1 uF/cm^2, sigma_eff 3.828 mS/cm, 6.3 degC) with
-# 100 um fiber elements; every fiber is stimulated at its innervation zone (the middle), and
-# the action potentials travel from there to both ends (about 1.4 m/s) within 6.5 ms.
+# The demo: a small cuboid muscle with a fat layer, driven by 30 motor units under a ramp of
+# excitation (a 50 ms ramp to full excitation: one motor unit after the other), on 2 ranks in well under a minute (./scripts/demo). The model's defaults (Am
+# 500 1/cm, Cm 1 uF/cm^2, sigma_eff 3.828 mS/cm, 6.3 degC), 100 um fiber elements and the
+# paper's steps (Heun 1.5 us, Crank-Nicolson 1 us, Strang 3 us). Each firing starts action
+# potentials at its fibers' junctions (the innervation zone, the central 10 %) that travel to
+# both fiber ends; the EMG at a needle and at an 8 x 3 HD-EMG grid on the skin grows as larger
+# motor units are recruited (size principle), with the firings beside it as ground truth.
 simulation:
-  end_time: 6.5 ms
+  end_time: 50 ms
 output:
   interval: 0.1 ms
   directory: output/demo
 geometry:
   shape: cuboid
   length: 2.01 cm
-  width: 0.3 cm
-  height: 0.3 cm
+  width: 0.36 cm
+  height: 0.36 cm
 fibers:
-  count_x: 7
-  count_y: 7
+  count_x: 13
+  count_y: 13
   elements: 201
 volume:
   stride_across: 3
   stride_along: 3
-  dt: 0.1 ms               # a phi_e solve and EMG sample every 0.1 ms (10 kHz)
+  dt: 0.5 ms                # 2 kHz EMG
+  rtol: 1e-6                # changes the EMG by ~1e-4 mV of ~40 mV against 1e-8, a third fewer iterations
 tissue:
   layers:
     - name: fat
@@ -35,23 +39,23 @@ fiber:
   dt_0d: 1.5 us
   dt_1d: 1 us
   dt_splitting: 3 us
-  stimuli:
-    - times: [0.3 ms]
-      position: 0.5
-      nodes: 11
-      kind: current
-      amplitude: 200 uA/cm^2
-      duration: 0.25 ms
   probes:
-    - {i: 3, j: 3, position: 0.5}
-    - {i: 3, j: 3, position: 0.75}
-    - {i: 3, j: 3, position: 1.0}
+    - {i: 6, j: 6, position: 0.5}
+    - {i: 6, j: 6, position: 1.0}
+motor_units:
+  enabled: true
+  count: 30
+  seed: 7
+  size_ratio: 10
+  excitation:
+    - {time: 0 ms, level: 0 %}
+    - {time: 50 ms, level: 100 %}
 electrodes:
   needles:
-    - name: tip
+    - name: tip             # intramuscular, beside the innervation zone
       position: [0.05 cm, 0.05 cm, 1.3 cm]
   grids:
-    - name: top             # HD-EMG on the skin side of the fat layer (y = 0.15 + 0.2 cm)
+    - name: top             # HD-EMG on the skin side of the fat layer (y = 0.18 + 0.2 cm)
       face: y+
       rows: 8               # along the fibers
       columns: 3

@@ -5,7 +5,9 @@ plot_emg.py DIR_OR_EMG_H5 [--output PNG] [--column C]
 
 One panel per needle set and per electrode grid: the grid's monopolar signals of one column
 (default: the middle one) stacked by row along the fibers, and its bipolar (row r+1 minus row
-r) signals when the file has them. Times in ms, potentials in mV (docs/output-emg.md).
+r) signals when the file has them. When the run had motor units (motor_units.h5 or
+firings.csv beside emg.h5), their firing raster is drawn under the traces on the same time
+axis: the ground truth under the signal. Times in ms, potentials in mV (docs/output.md).
 """
 import argparse
 import os
@@ -17,6 +19,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_raster import load_firings, plot_raster  # noqa: E402
 
 
 def stacked(ax, t, signals, labels, title):
@@ -59,9 +64,22 @@ def main():
                 panels.append((bip, [f"r{r+1}-r{r}" for r in range(rows - 1)], f"grid {name}, column {column}, bipolar"))
     if not panels:
         sys.exit(f"{path}: no electrodes")
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.5 * len(panels), 5), squeeze=False)
+    directory = os.path.dirname(path) or "."
+    has_firings = any(os.path.exists(os.path.join(directory, n)) for n in ("motor_units.h5", "firings.csv"))
+    rows = 2 if has_firings else 1
+    fig, axes = plt.subplots(rows, len(panels), figsize=(4.5 * len(panels), 5 + 2.5 * (rows - 1)), squeeze=False,
+                             sharex="col", gridspec_kw={"height_ratios": [2, 1] if rows == 2 else [1]})
     for ax, (signals, labels, title) in zip(axes[0], panels):
         stacked(ax, t, signals, labels, title)
+    if has_firings:
+        firings = load_firings(directory)
+        fired = sum(1 for f in firings if len(f))
+        for ax in axes[0]:
+            ax.set_xlabel("")
+        for ax in axes[1]:
+            plot_raster(ax, firings, t_range=(float(t[0]), float(t[-1])), linewidth=1.2,
+                        label_every=max(1, len(firings) // 6))
+            ax.set_title(f"motor-unit firings ({fired} of {len(firings)} MUs fired)", fontsize=9)
     fig.suptitle(f"phi_e at the electrodes: {path}", fontsize=9)
     fig.tight_layout()
     fig.savefig(output, dpi=120)

@@ -143,7 +143,8 @@ std::string ScenarioView::string(const std::string& key) const {
   const KeySpec& s = spec(key);
   MUSCLE_EMG_VERIFY(s.kind == ValueKind::string || s.kind == ValueKind::choice,
                     path(key) + " is not a string key");
-  return value_or_default(key, s).Scalar();
+  const YAML::Node n = value_or_default(key, s);
+  return n.IsNull() ? std::string() : n.Scalar();
 }
 
 std::vector<double> ScenarioView::reals(const std::string& key) const {
@@ -384,8 +385,8 @@ void Scenario::validate_value(const YAML::Node& node, const KeySpec& spec, const
       }
       break;
     }
-    case ValueKind::string:
-      if (!node.IsScalar()) throw InputError(loc, path, "value is " + kind_name(node), expected);
+    case ValueKind::string:  // an empty value (`key:` or `--set key=`) is the empty string
+      if (!node.IsScalar() && !node.IsNull()) throw InputError(loc, path, "value is " + kind_name(node), expected);
       break;
     case ValueKind::choice:
       if (!node.IsScalar() ||

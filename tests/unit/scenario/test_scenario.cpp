@@ -48,6 +48,8 @@ TEST_CASE("values, defaults and units", "[scenario]") {
   CHECK(s.integer("fibers.count_x") == 10);
   CHECK(s.boolean("output.fibers"));
   CHECK(s.string("geometry.shape") == "cuboid");
+  CHECK(Scenario::from_text("geometry: {length: 1}\noutput: {directory: }\n", "s.yaml", {}, r).string("output.directory").empty());
+  CHECK(Scenario::from_text("geometry: {length: 1}\n", "s.yaml", {"output.directory="}, r).string("output.directory").empty());
   CHECK_FALSE(s.given("geometry.shape"));
   CHECK_THAT(s.reals("probe.positions"), Catch::Matchers::Approx(std::vector<double>{0.1, 2.0}));
   const auto stimuli = s.records("fiber.stimuli");
