@@ -151,6 +151,12 @@ void Hdf5File::write_replicated_typed(const std::string& path, hid_t type, const
                                       const std::vector<std::int64_t>& shape) {
   std::vector<hsize_t> dims(shape.begin(), shape.end());
   const hid_t set = create_dataset(path, type, dims);
+  hsize_t total = 1;
+  for (const hsize_t d : dims) total *= d;
+  if (total == 0) {  // an empty dataset has no storage: HDF5 1.10 fails a collective write to it
+    H5Dclose(set);
+    return;
+  }
   const hid_t file_space = H5Dget_space(set);
   int rank = 0;
   MPI_Comm_rank(comm_, &rank);
@@ -175,6 +181,10 @@ void Hdf5File::write_replicated(const std::string& path, const std::vector<std::
 void Hdf5File::write_pieces(const std::string& path, std::int64_t global_size, std::int64_t offset,
                             const std::vector<double>& piece) {
   const hid_t set = create_dataset(path, H5T_NATIVE_DOUBLE, {static_cast<hsize_t>(global_size)});
+  if (global_size == 0) {  // no storage to write to (see write_replicated_typed)
+    H5Dclose(set);
+    return;
+  }
   const hid_t file_space = H5Dget_space(set);
   const hsize_t count = piece.size();
   hsize_t start = static_cast<hsize_t>(offset);

@@ -7,7 +7,8 @@ set -uo pipefail
 bin=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 failures=0
-small=(--set simulation.end_time=3 --set output.volume=false --set fibers.count_x=4 --set fibers.count_y=4)
+small=(--set simulation.end_time=3 --set output.volume=false --set fibers.count_x=4 --set fibers.count_y=4
+  --set "fiber.probes=[{i: 1, j: 1, position: 0.5}]")
 
 printf 'fiber:\n  dt_splitting: 3 us\n  dt_0d: 1 us\n' > steps.yaml
 err=$("$bin" steps.yaml --output out 2>&1 >/dev/null)
