@@ -1,0 +1,1 @@
+muscle_emg_mpi_test(test_hdf5_file_mpi test_hdf5_file_mpi.cpp)
