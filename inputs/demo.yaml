@@ -28,7 +28,7 @@ tissue:
   layers:
     - name: fat
       thickness: 2 mm
-      elements: 2
+      elements: 1
       conductivity: 0.4 mS/cm
 cell:
   temperature: 6.3 degC
