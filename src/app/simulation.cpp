@@ -25,6 +25,9 @@ namespace muscle_emg {
 // the preconditioner's hierarchy and the Krylov basis.
 constexpr double fiber_node_bytes = 160.0;
 constexpr double volume_node_bytes = 2500.0;
+// What a rank holds before any of that: the libraries (MPI, PETSc, HDF5) and their buffers,
+// measured as the peak of a 4 x 4 fiber run (51 MiB).
+constexpr double process_baseline_bytes = 51.0 * 1024 * 1024;
 
 void RunParameters::declare(ParameterRegistry& r) {
   r.real("simulation.end_time", Dimension::time, 1.0, Range::positive(), "Simulated time span.");
@@ -178,10 +181,10 @@ void Simulation::report_dry_run(std::ostream& out) const {
                      m.fiber_grid_nodes(), m.volume_nodes());
   out << fmt::format("per rank     fiber nodes {}..{}, 3D nodes {}..{}\n", load.fiber_min, load.fiber_max,
                      load.volume_min, load.volume_max);
-  const double peak = fiber_node_bytes * static_cast<double>(load.fiber_max) +
+  const double peak = process_baseline_bytes + fiber_node_bytes * static_cast<double>(load.fiber_max) +
                       volume_node_bytes * static_cast<double>(load.volume_max);
-  out << fmt::format("memory       about {} per rank at most (estimate: {:.0f} B per fiber node, {:.0f} B per 3D node)\n",
-                     bytes_text(peak), fiber_node_bytes, volume_node_bytes);
+  out << fmt::format("memory       about {} per rank at most (estimate: {:.0f} MiB of libraries, {:.0f} B per fiber node, {:.0f} B per 3D node)\n",
+                     bytes_text(peak), process_baseline_bytes / 1048576.0, fiber_node_bytes, volume_node_bytes);
 }
 
 void Simulation::run() {
