@@ -2,7 +2,7 @@
 /// @file
 /// The motor-unit ground truth beside the EMG: `motor_units.h5` (collective, parallel HDF5,
 /// natural fiber order, nothing gathered) and a CSV of all firings. Datasets are described in
-/// docs/output-motor.md.
+/// docs/output.md (section motor_units.h5 and firings.csv).
 
 #include <mpi.h>
 
