@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// `emg.h5`: the electrode signals of a run (docs/output-emg.md lists every dataset).
+/// `emg.h5`: the electrode signals of a run (docs/output.md lists every dataset).
 /// The electrodes' positions are written when the file is created; every sample appends one
 /// row to the extendible time series, so a run that stops early keeps what it recorded up
 /// to the last flush() (the app flushes at every output step).
