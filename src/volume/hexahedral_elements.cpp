@@ -70,9 +70,9 @@ std::array<MatStencil, 8> element_stencil(PetscInt ex, PetscInt ey, PetscInt ez)
   return s;
 }
 
-// Adds per-element vectors f(ex, ey, ez, x, fe) over the owned elements into global Vec b.
-template <typename F>
-void assemble_vector(const HexElements& elements, Vec b, F&& element_vector) {
+}  // namespace
+
+void assemble_element_vectors(const HexElements& elements, Vec b, const ElementVector& element_vector) {
   DM dm = elements.dm();
   PetscVec local, sum;
   MUSCLE_EMG_PETSC(DMCreateLocalVector(dm, local.out()));
@@ -83,7 +83,7 @@ void assemble_vector(const HexElements& elements, Vec b, F&& element_vector) {
   MUSCLE_EMG_PETSC(DMDAVecGetArray(dm, local, &v));
   elements.for_each([&](PetscInt ex, PetscInt ey, PetscInt ez) {
     std::array<double, 8> fe{};
-    element_vector(elements.corners(ex, ey, ez), fe);
+    element_vector(ex, ey, ez, elements.corners(ex, ey, ez), fe);
     for (int a = 0; a < 8; ++a) v[ez + ((a >> 2) & 1)][ey + ((a >> 1) & 1)][ex + (a & 1)] += fe[a];
   });
   MUSCLE_EMG_PETSC(DMDAVecRestoreArray(dm, local, &v));
@@ -91,8 +91,6 @@ void assemble_vector(const HexElements& elements, Vec b, F&& element_vector) {
   MUSCLE_EMG_PETSC(DMLocalToGlobalEnd(dm, local, ADD_VALUES, sum));
   MUSCLE_EMG_PETSC(VecAXPY(b, 1.0, sum));
 }
-
-}  // namespace
 
 void assemble_stiffness(const HexElements& elements, const ElementTensor& tensor, Mat A) {
   elements.for_each([&](PetscInt ex, PetscInt ey, PetscInt ez) {
@@ -108,23 +106,25 @@ void assemble_stiffness(const HexElements& elements, const ElementTensor& tensor
 
 void assemble_lumped_mass(const HexElements& elements, Vec m) {
   MUSCLE_EMG_PETSC(VecSet(m, 0.0));
-  assemble_vector(elements, m, [](const trilinear::Corners& x, std::array<double, 8>& fe) {
-    trilinear::gauss(2, [&](const Point3& r, double w) {
-      const auto n = trilinear::shape(r);
-      const double dv = w * std::abs(trilinear::jacobian(x, r).det);
-      for (int a = 0; a < 8; ++a) fe[a] += dv * n[a];
-    });
-  });
+  assemble_element_vectors(
+      elements, m, [](PetscInt, PetscInt, PetscInt, const trilinear::Corners& x, std::array<double, 8>& fe) {
+        trilinear::gauss(2, [&](const Point3& r, double w) {
+          const auto n = trilinear::shape(r);
+          const double dv = w * std::abs(trilinear::jacobian(x, r).det);
+          for (int a = 0; a < 8; ++a) fe[a] += dv * n[a];
+        });
+      });
 }
 
 void assemble_load(const HexElements& elements, const std::function<double(const Point3&)>& g, Vec b) {
-  assemble_vector(elements, b, [&](const trilinear::Corners& x, std::array<double, 8>& fe) {
-    trilinear::gauss(3, [&](const Point3& r, double w) {
-      const auto n = trilinear::shape(r);
-      const double value = g(trilinear::map(x, r)) * w * std::abs(trilinear::jacobian(x, r).det);
-      for (int a = 0; a < 8; ++a) fe[a] += value * n[a];
-    });
-  });
+  assemble_element_vectors(
+      elements, b, [&](PetscInt, PetscInt, PetscInt, const trilinear::Corners& x, std::array<double, 8>& fe) {
+        trilinear::gauss(3, [&](const Point3& r, double w) {
+          const auto n = trilinear::shape(r);
+          const double value = g(trilinear::map(x, r)) * w * std::abs(trilinear::jacobian(x, r).det);
+          for (int a = 0; a < 8; ++a) fe[a] += value * n[a];
+        });
+      });
 }
 
 }  // namespace muscle_emg

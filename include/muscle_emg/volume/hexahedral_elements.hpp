@@ -11,6 +11,7 @@
 
 #include <petscdmda.h>
 
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -73,6 +74,15 @@ std::array<std::array<double, 8>, 8> element_stiffness(const trilinear::Corners&
 /// Collective. A = sum over elements of the element stiffness matrices of `tensor`, added
 /// into A (created by DMCreateMatrix on the elements' DM, zeroed by the caller), assembled.
 void assemble_stiffness(const HexElements& elements, const ElementTensor& tensor, Mat A);
+
+/// Element vector of element (ex, ey, ez) with corners x: fills fe (zeroed by the caller) with
+/// the contributions to its 8 nodes (corner order of trilinear_hexahedron.hpp).
+using ElementVector = std::function<void(PetscInt ex, PetscInt ey, PetscInt ez, const trilinear::Corners& x,
+                                         std::array<double, 8>& fe)>;
+
+/// Collective. Adds the element vectors of all owned elements into the global Vec b (summed
+/// over ranks where elements share nodes).
+void assemble_element_vectors(const HexElements& elements, Vec b, const ElementVector& element_vector);
 
 /// Collective. m_a = int N_a dV over all elements (the lumped mass), into global Vec m.
 void assemble_lumped_mass(const HexElements& elements, Vec m);

@@ -45,52 +45,40 @@ Tensor3 tensor() {
 
 // Adds int_face g N_a dS over the 6 boundary faces of the owned boundary elements into b.
 void add_boundary_flux(const HexElements& elements, const Tensor3& M, Vec b) {
-  DM dm = elements.dm();
-  PetscVec local, sum;
-  MUSCLE_EMG_PETSC(DMCreateLocalVector(dm, local.out()));
-  MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, sum.out()));
-  MUSCLE_EMG_PETSC(VecSet(local, 0.0));
-  MUSCLE_EMG_PETSC(VecSet(sum, 0.0));
-  PetscScalar*** v = nullptr;
-  MUSCLE_EMG_PETSC(DMDAVecGetArray(dm, local, &v));
   const auto& E = elements.counts();
   const double gp[3] = {0.5 - 0.5 * std::sqrt(0.6), 0.5, 0.5 + 0.5 * std::sqrt(0.6)};
   const double gw[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
-  elements.for_each([&](PetscInt ex, PetscInt ey, PetscInt ez) {
-    const PetscInt e[3] = {ex, ey, ez};
-    const auto x = elements.corners(ex, ey, ez);
-    const Point3 centre = trilinear::map(x, {0.5, 0.5, 0.5});
-    for (int axis = 0; axis < 3; ++axis)
-      for (int side = 0; side < 2; ++side) {
-        if (e[axis] != (side ? E[axis] - 1 : 0)) continue;
-        const int t1 = (axis + 1) % 3, t2 = (axis + 2) % 3;
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) {
-            Point3 r{};
-            r[axis] = side;
-            r[t1] = gp[i];
-            r[t2] = gp[j];
-            const auto J = trilinear::jacobian(x, r).J;
-            const Point3 a{J[0][t1], J[1][t1], J[2][t1]}, c{J[0][t2], J[1][t2], J[2][t2]};
-            Point3 n{a[1] * c[2] - a[2] * c[1], a[2] * c[0] - a[0] * c[2], a[0] * c[1] - a[1] * c[0]};
-            const Point3 p = trilinear::map(x, r);
-            const double out =
-                (p[0] - centre[0]) * n[0] + (p[1] - centre[1]) * n[1] + (p[2] - centre[2]) * n[2];
-            if (out < 0) n = {-n[0], -n[1], -n[2]};  // |n| = the area element
-            const Point3 gu = grad_u(p);
-            double flux = 0.0;
-            for (int q = 0; q < 3; ++q) flux += n[q] * (M[q][0] * gu[0] + M[q][1] * gu[1] + M[q][2] * gu[2]);
-            const auto N = trilinear::shape(r);
-            for (int node = 0; node < 8; ++node)
-              v[ez + ((node >> 2) & 1)][ey + ((node >> 1) & 1)][ex + (node & 1)] +=
-                  gw[i] * gw[j] * flux * N[node];
+  assemble_element_vectors(
+      elements, b,
+      [&](PetscInt ex, PetscInt ey, PetscInt ez, const trilinear::Corners& x, std::array<double, 8>& fe) {
+        const PetscInt e[3] = {ex, ey, ez};
+        const Point3 centre = trilinear::map(x, {0.5, 0.5, 0.5});
+        for (int axis = 0; axis < 3; ++axis)
+          for (int side = 0; side < 2; ++side) {
+            if (e[axis] != (side ? E[axis] - 1 : 0)) continue;
+            const int t1 = (axis + 1) % 3, t2 = (axis + 2) % 3;
+            for (int i = 0; i < 3; ++i)
+              for (int j = 0; j < 3; ++j) {
+                Point3 r{};
+                r[axis] = side;
+                r[t1] = gp[i];
+                r[t2] = gp[j];
+                const auto J = trilinear::jacobian(x, r).J;
+                const Point3 a{J[0][t1], J[1][t1], J[2][t1]}, c{J[0][t2], J[1][t2], J[2][t2]};
+                Point3 n{a[1] * c[2] - a[2] * c[1], a[2] * c[0] - a[0] * c[2], a[0] * c[1] - a[1] * c[0]};
+                const Point3 p = trilinear::map(x, r);
+                const double out =
+                    (p[0] - centre[0]) * n[0] + (p[1] - centre[1]) * n[1] + (p[2] - centre[2]) * n[2];
+                if (out < 0) n = {-n[0], -n[1], -n[2]};  // |n| = the area element
+                const Point3 gu = grad_u(p);
+                double flux = 0.0;
+                for (int q = 0; q < 3; ++q)
+                  flux += n[q] * (M[q][0] * gu[0] + M[q][1] * gu[1] + M[q][2] * gu[2]);
+                const auto N = trilinear::shape(r);
+                for (int node = 0; node < 8; ++node) fe[node] += gw[i] * gw[j] * flux * N[node];
+              }
           }
-      }
-  });
-  MUSCLE_EMG_PETSC(DMDAVecRestoreArray(dm, local, &v));
-  MUSCLE_EMG_PETSC(DMLocalToGlobalBegin(dm, local, ADD_VALUES, sum));
-  MUSCLE_EMG_PETSC(DMLocalToGlobalEnd(dm, local, ADD_VALUES, sum));
-  MUSCLE_EMG_PETSC(VecAXPY(b, 1.0, sum));
+      });
 }
 
 // {L2 error, H1 seminorm error} of the discrete solution after removing the mean difference.
