@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "../../unit/volume/fiber_values.hpp"
 #include "muscle_emg/util/error.hpp"
 #include "muscle_emg/volume/electrodes.hpp"
 #include "muscle_emg/volume/extracellular_potential.hpp"
@@ -41,20 +42,6 @@ MeshParameters centred_fiber_mesh() {
   return p;
 }
 
-// Sets a global Vec of the fiber grid to f(i, j, k, z).
-template <typename F>
-void fill_fibers(const MuscleMesh& mesh, Vec v, F&& f) {
-  Vec coordinates = nullptr;
-  MUSCLE_EMG_PETSC(DMGetCoordinates(mesh.fiber_dm(), &coordinates));
-  VecReadView c(coordinates);
-  VecWriteView w(v);
-  const GridBox& b = mesh.fiber_box();
-  PetscInt n = 0;
-  for (PetscInt k = b.zs; k < b.zs + b.nz; ++k)
-    for (PetscInt j = b.ys; j < b.ys + b.ny; ++j)
-      for (PetscInt i = b.xs; i < b.xs + b.nx; ++i, ++n) w[n] = f(i, j, k, c[3 * n + 2]);
-}
-
 // phi_e of a Gaussian action potential on the centre fiber, natural order, on every rank.
 std::vector<double> centred_fiber_phi_e(MPI_Comm comm) {
   const MeshParameters p = centred_fiber_mesh();
@@ -67,7 +54,7 @@ std::vector<double> centred_fiber_phi_e(MPI_Comm comm) {
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh.fiber_dm(), fiber_vm.out()));
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh.volume_dm(), volume_vm.out()));
   const PetscInt centre = (p.fibers_x - 1) / 2;
-  fill_fibers(mesh, fiber_vm, [&](PetscInt i, PetscInt j, PetscInt, double z) {
+  test::fill_fibers(mesh, fiber_vm, [&](PetscInt i, PetscInt j, PetscInt, double z) {
     const double d = (z - 1.0) / 0.2;
     return -75.0 + ((i == centre && j == centre) ? 100.0 * std::exp(-d * d) : 0.0);
   });
@@ -118,7 +105,7 @@ TEST_CASE("fiber-to-volume map: constants everywhere and linear fields inside ar
     auto f = [&](double i, double j, double k) {
       return pass == 0 ? -75.0 : 2.0 * i - 3.0 * j + 0.5 * k + 1.0;
     };
-    fill_fibers(mesh, fiber, [&](PetscInt i, PetscInt j, PetscInt k, double) { return f(i, j, k); });
+    test::fill_fibers(mesh, fiber, [&](PetscInt i, PetscInt j, PetscInt k, double) { return f(i, j, k); });
     map.map(fiber, volume);
     const PetscScalar*** v = nullptr;
     MUSCLE_EMG_PETSC(DMDAVecGetArrayRead(mesh.volume_dm(), volume, &v));

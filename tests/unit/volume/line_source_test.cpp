@@ -16,6 +16,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fiber_values.hpp"
 #include "muscle_emg/volume/electrodes.hpp"
 #include "muscle_emg/volume/extracellular_potential.hpp"
 #include "muscle_emg/volume/fiber_to_volume.hpp"
@@ -55,20 +56,10 @@ std::array<double, 2> line_source_deviation(double si_along, double si_across, d
   PetscVec fiber_vm, volume_vm;
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh.fiber_dm(), fiber_vm.out()));
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh.volume_dm(), volume_vm.out()));
-  {
-    Vec coordinates = nullptr;
-    MUSCLE_EMG_PETSC(DMGetCoordinates(mesh.fiber_dm(), &coordinates));
-    VecReadView c(coordinates);
-    VecWriteView vm(fiber_vm);
-    const GridBox& b = mesh.fiber_box();
-    PetscInt n = 0;
-    for (PetscInt k = b.zs; k < b.zs + b.nz; ++k)
-      for (PetscInt j = b.ys; j < b.ys + b.ny; ++j)
-        for (PetscInt i = b.xs; i < b.xs + b.nx; ++i, ++n) {
-          const double d = (c[3 * n + 2] - z0) / w;
-          vm[n] = rest + ((i == centre && j == centre) ? A * std::exp(-d * d) : 0.0);
-        }
-  }
+  test::fill_fibers(mesh, fiber_vm, [&](PetscInt i, PetscInt j, PetscInt, double z) {
+    const double d = (z - z0) / w;
+    return rest + ((i == centre && j == centre) ? A * std::exp(-d * d) : 0.0);
+  });
   FiberToVolume(mesh).map(fiber_vm, volume_vm);
   potential.solve(volume_vm);
 
