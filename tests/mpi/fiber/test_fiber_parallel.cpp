@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "../../support/over_ranks.hpp"
 #include "../../unit/fiber/fiber_grid.hpp"
 #include "muscle_emg/fiber/monodomain_1d.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
@@ -30,12 +31,6 @@ double max_difference(DM dm, Vec parallel, Vec serial) {
   return d;
 }
 
-int ranks() {
-  int size = 1;
-  MPI_Comm_size(PETSC_COMM_WORLD, &size);
-  return size;
-}
-
 // A sharp initial profile: depolarized nodes near 1/3 of each fiber, different per fiber.
 void initial_profile(DM dm, Vec v) {
   PetscInt xs, ys, zs, nx, ny, nzl;
@@ -52,7 +47,7 @@ double diffusion_difference(MonodomainParameters::Solver solver, MonodomainParam
   MonodomainParameters p;
   p.solver = solver;
   p.mass = mass;
-  PetscDm dm = test::straight_fibers(PETSC_COMM_WORLD, fx, fy, nz, h, ranks());
+  PetscDm dm = test::straight_fibers(PETSC_COMM_WORLD, fx, fy, nz, h, test::ranks());
   PetscDm serial_dm = test::straight_fibers(PETSC_COMM_SELF, fx, fy, nz, h, 1);
   MonodomainParameters serial_p = p;
   serial_p.solver = MonodomainParameters::Solver::thomas;
@@ -113,7 +108,7 @@ TEST_CASE("fiber split along z: a propagating action potential agrees with one r
   };
   auto [sdm, sstim, serial] = run(PETSC_COMM_SELF, 1, MonodomainParameters::Solver::thomas);
   for (auto solver : {MonodomainParameters::Solver::thomas, MonodomainParameters::Solver::petsc_cg}) {
-    auto [pdm, pstim, parallel] = run(PETSC_COMM_WORLD, ranks(), solver);
+    auto [pdm, pstim, parallel] = run(PETSC_COMM_WORLD, test::ranks(), solver);
     PetscReal peak = 0;
     MUSCLE_EMG_PETSC(VecMax(parallel->vm(), nullptr, &peak));
     CHECK(peak > 0.0);  // an action potential is on the way

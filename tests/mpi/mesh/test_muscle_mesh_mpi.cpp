@@ -5,18 +5,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "../../support/over_ranks.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
 
 using namespace muscle_emg;
 
 namespace {
-
-// Sums a per-rank count over all ranks.
-PetscInt total(PetscInt v) {
-  PetscInt sum = 0;
-  MPI_Allreduce(&v, &sum, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD);
-  return sum;
-}
 
 // A value true on every rank.
 bool all(bool v) {
@@ -66,8 +60,8 @@ TEST_CASE("every node is owned exactly once, and ownership is aligned", "[mesh][
     CHECK(lo == 1.0);
     CHECK(hi == 1.0);
   }
-  CHECK(total(mesh.fiber_box().count()) == m.fiber_grid_nodes());
-  CHECK(total(mesh.volume_box().count()) == m.volume_nodes());
+  CHECK(test::sum_over_ranks(mesh.fiber_box().count()) == m.fiber_grid_nodes());
+  CHECK(test::sum_over_ranks(mesh.volume_box().count()) == m.volume_nodes());
 
   // Every owned fiber node's 3D element has its 8 nodes among this rank's owned or ghost nodes.
   DMDALocalInfo v;
@@ -110,7 +104,8 @@ TEST_CASE("fibers on 3D mesh lines coincide with 3D nodes", "[mesh][mpi]") {
         for (int d = 0; d < 3; ++d) worst = std::max(worst, std::abs(fxyz[3 * n + d] - vxyz[3 * l + d]));
         ++checked;
       }
-  CHECK(total(checked) == 4 * 3 * 9);  // (Fx-1)/3+1 x (Fy-1)/3+1 x Nz/3+1 coinciding nodes
+  // (Fx-1)/3+1 x (Fy-1)/3+1 x Nz/3+1 coinciding nodes
+  CHECK(test::sum_over_ranks(checked) == 4 * 3 * 9);
   CHECK(all(worst < 1e-14));
 }
 

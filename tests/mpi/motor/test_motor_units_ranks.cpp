@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../../support/over_ranks.hpp"
 #include "muscle_emg/io/motor_unit_record.hpp"
 #include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/motor/motor_units.hpp"
@@ -16,21 +17,10 @@ using namespace muscle_emg;
 
 namespace {
 
-int ranks() {
-  int n = 0;
-  MPI_Comm_size(PETSC_COMM_WORLD, &n);
-  return n;
-}
-
 int rank() {
   int r = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &r);
   return r;
-}
-
-long sum(long v) {
-  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_LONG, MPI_SUM, PETSC_COMM_WORLD);
-  return v;
 }
 
 MeshParameters mesh_parameters(Decomposition d) {
@@ -60,7 +50,7 @@ FiberColumns whole(const MeshParameters& m) {
 }
 
 std::vector<Decomposition> decompositions() {
-  if (ranks() == 1) return {{1, 1, 1}};
+  if (test::ranks() == 1) return {{1, 1, 1}};
   return {{2, 1, 1}, {1, 2, 1}, {1, 1, 2}};  // cuts across the fibers, and along them
 }
 
@@ -88,7 +78,7 @@ TEST_CASE("the same seed gives the same pool, firings and junctions on any ranks
       const auto& b = reference.pool().territories()[static_cast<std::size_t>(m)];
       mismatches += a.x != b.x || a.y != b.y || a.radius != b.radius;
     }
-    CHECK(sum(mismatches) == 0);
+    CHECK(test::sum_over_ranks(mismatches) == 0);
 
     // Every event of the reference lands on the ranks owning a node of its stimulated span:
     // with one node (the junction) on exactly one rank.
@@ -107,13 +97,14 @@ TEST_CASE("the same seed gives the same pool, firings and junctions on any ranks
           expected.push_back(e);
         }
       }
-      CHECK(sum(mine != expected) == 0);
-      if (nodes == 1) CHECK(sum(static_cast<long>(mine.size())) == static_cast<long>(all.size()));
+      CHECK(test::sum_over_ranks(mine != expected) == 0);
+      if (nodes == 1)
+        CHECK(test::sum_over_ranks(static_cast<long>(mine.size())) == static_cast<long>(all.size()));
       // Handed to the fiber layer, every stimulated node is scheduled once over all ranks.
       Stimulation stimulation(mesh.fiber_box());
       MotorUnitStimulation hookup(spread, stimulation);
       const auto scheduled = static_cast<long>(hookup.schedule_until(150.0) + hookup.schedule_until(300.0));
-      CHECK(sum(scheduled) == nodes * static_cast<long>(all.size()));
+      CHECK(test::sum_over_ranks(scheduled) == nodes * static_cast<long>(all.size()));
       CHECK(all.size() > 100);
     }
   }
@@ -124,7 +115,7 @@ TEST_CASE("motor_units.h5 holds the MU of each fiber in natural order and the fi
   const MuscleMesh mesh(mp, PETSC_COMM_WORLD);
   const MotorUnits units(motor_parameters(), FiberColumns::of(mesh), 300.0, PETSC_COMM_WORLD);
   const std::string dir =
-      std::string(MUSCLE_EMG_BINARY_DIR) + "/test_output/motor_np" + std::to_string(ranks());
+      std::string(MUSCLE_EMG_BINARY_DIR) + "/test_output/motor_np" + std::to_string(test::ranks());
   if (rank() == 0) std::filesystem::create_directories(dir);
   MPI_Barrier(PETSC_COMM_WORLD);
   write_motor_units_h5(dir + "/motor_units.h5", units, mesh.geometry(), PETSC_COMM_WORLD);
@@ -178,5 +169,5 @@ TEST_CASE("motor_units.h5 holds the MU of each fiber in natural order and the fi
       bad += read_firing_csv(dir + "/firings.csv", 25, 1e9) != reference.firing_times();
       return bad;
     }();
-  CHECK(sum(bad) == 0);
+  CHECK(test::sum_over_ranks(bad) == 0);
 }
