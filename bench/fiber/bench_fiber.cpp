@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "../../tests/unit/fiber/fiber_grid.hpp"
+#include "../../tests/unit/fiber/stimulated_fibers.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
 #include "scalar_baseline.hpp"
 
@@ -50,17 +50,10 @@ double seconds_per_call(
   return best;
 }
 
-struct Fiber {
-  PetscDm dm;
-  std::unique_ptr<Stimulation> stimulation;
-  std::unique_ptr<OperatorSplitting> solver;
-};
+using Fiber = test::StimulatedFibers;
 
 Fiber make(PetscInt fx, PetscInt nz, double hh, const SplittingParameters& s, double position,
            MonodomainParameters::Solver solver = MonodomainParameters::Solver::thomas) {
-  Fiber f;
-  f.dm = test::straight_fibers(PETSC_COMM_SELF, fx, 1, nz, hh, 1);
-  f.stimulation = std::make_unique<Stimulation>(GridBox{0, 0, 0, fx, 1, nz});
   StimuliParameters stimuli;
   StimulusSpec spec;
   spec.times = {0.0};
@@ -68,11 +61,9 @@ Fiber make(PetscInt fx, PetscInt nz, double hh, const SplittingParameters& s, do
   spec.nodes = std::max<PetscInt>(3, static_cast<PetscInt>(std::lround(0.1 / hh)) | 1);
   spec.protocol = {StimulusProtocol::Kind::current, 200.0, 0.25};
   stimuli.stimuli.push_back(spec);
-  f.stimulation->schedule(stimuli, nz);
   MonodomainParameters d;
   d.solver = solver;
-  f.solver = std::make_unique<OperatorSplitting>(f.dm, HodgkinHuxleyParameters{}, d, s, *f.stimulation);
-  return f;
+  return test::stimulated_fibers(PETSC_COMM_SELF, fx, 1, nz, hh, 1, HodgkinHuxleyParameters{}, d, s, stimuli);
 }
 
 SplittingParameters steps(double dt0, double dt1, double dts) {

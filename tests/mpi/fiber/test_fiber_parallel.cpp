@@ -6,7 +6,7 @@
 #include <functional>
 
 #include "../../support/over_ranks.hpp"
-#include "../../unit/fiber/fiber_grid.hpp"
+#include "../../unit/fiber/stimulated_fibers.hpp"
 #include "muscle_emg/fiber/monodomain_1d.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
 
@@ -95,16 +95,11 @@ TEST_CASE("fiber split along z: a propagating action potential agrees with one r
   spec.protocol = {StimulusProtocol::Kind::current, 400.0, 0.2};
   stimuli.stimuli.push_back(spec);
   auto run = [&](MPI_Comm comm, int pz, MonodomainParameters::Solver solver) {
-    auto dm = std::make_shared<PetscDm>(test::straight_fibers(comm, fx, fy, nz, h, pz));
-    PetscInt xs, ys, zs, nx, ny, nzl;
-    MUSCLE_EMG_PETSC(DMDAGetCorners(*dm, &xs, &ys, &zs, &nx, &ny, &nzl));
-    auto stimulation = std::make_shared<Stimulation>(GridBox{xs, ys, zs, nx, ny, nzl});
-    stimulation->schedule(stimuli, nz);
     MonodomainParameters d = diffusion;
     d.solver = solver;
-    auto fiber = std::make_shared<OperatorSplitting>(*dm, cell, d, splitting, *stimulation);
-    fiber->advance_to(2.0);  // the AP has travelled about 0.5 cm, across the cut at the middle
-    return std::make_tuple(dm, stimulation, fiber);
+    auto fibers = test::stimulated_fibers(comm, fx, fy, nz, h, pz, cell, d, splitting, stimuli);
+    fibers.solver->advance_to(2.0);  // the AP has travelled about 0.5 cm, across the cut at the middle
+    return fibers;
   };
   auto [sdm, sstim, serial] = run(PETSC_COMM_SELF, 1, MonodomainParameters::Solver::thomas);
   for (auto solver : {MonodomainParameters::Solver::thomas, MonodomainParameters::Solver::petsc_cg}) {
@@ -113,6 +108,6 @@ TEST_CASE("fiber split along z: a propagating action potential agrees with one r
     MUSCLE_EMG_PETSC(VecMax(parallel->vm(), nullptr, &peak));
     CHECK(peak > 0.0);  // an action potential is on the way
     const double tolerance = solver == MonodomainParameters::Solver::thomas ? 1e-8 : 1e-6;
-    CHECK(max_difference(*pdm, parallel->vm(), serial->vm()) < tolerance);
+    CHECK(max_difference(pdm, parallel->vm(), serial->vm()) < tolerance);
   }
 }

@@ -9,31 +9,22 @@
 #include <cmath>
 #include <memory>
 
-#include "fiber_grid.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
+#include "stimulated_fibers.hpp"
 
 using namespace muscle_emg;
 
 namespace {
 
-struct Fiber {
-  PetscDm dm;
-  std::unique_ptr<Stimulation> stimulation;
-  std::unique_ptr<OperatorSplitting> solver;
-};
+using Fiber = test::StimulatedFibers;
 
 // One straight fiber of `elements` elements of length h [cm], stimulated by `stimulus`.
 Fiber make_fiber(PetscInt elements, double h, const HodgkinHuxleyParameters& cell,
                  const MonodomainParameters& d, const SplittingParameters& s, const StimulusSpec& stimulus) {
-  Fiber f;
-  f.dm = test::straight_fibers(PETSC_COMM_SELF, 1, 1, elements + 1, h, 1);
-  f.stimulation = std::make_unique<Stimulation>(GridBox{0, 0, 0, 1, 1, elements + 1});
   StimuliParameters stimuli;
   stimuli.stimuli.push_back(stimulus);
-  f.stimulation->schedule(stimuli, elements + 1);
-  f.solver = std::make_unique<OperatorSplitting>(f.dm, cell, d, s, *f.stimulation);
-  return f;
+  return test::stimulated_fibers(PETSC_COMM_SELF, 1, 1, elements + 1, h, 1, cell, d, s, stimuli);
 }
 
 SplittingParameters steps(double dt, SplittingParameters::Scheme scheme) {

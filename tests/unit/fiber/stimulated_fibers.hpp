@@ -1,0 +1,33 @@
+#pragma once
+// Test helper: straight fibers (fiber_grid.hpp) with their Stimulation (the given stimuli
+// scheduled) and an OperatorSplitting solver on them, owned together (the solver refers to
+// the DM and the stimulation).
+#include <memory>
+
+#include "fiber_grid.hpp"
+#include "muscle_emg/fiber/operator_splitting.hpp"
+
+namespace muscle_emg::test {
+
+struct StimulatedFibers {
+  PetscDm dm;
+  std::unique_ptr<Stimulation> stimulation;
+  std::unique_ptr<OperatorSplitting> solver;
+};
+
+// Collective on comm. fx x fy fibers of nz nodes, spacing h [cm], pz ranks along the fibers.
+inline StimulatedFibers stimulated_fibers(MPI_Comm comm, PetscInt fx, PetscInt fy, PetscInt nz, double h,
+                                          int pz, const HodgkinHuxleyParameters& cell,
+                                          const MonodomainParameters& d, const SplittingParameters& s,
+                                          const StimuliParameters& stimuli) {
+  StimulatedFibers f;
+  f.dm = straight_fibers(comm, fx, fy, nz, h, pz);
+  PetscInt xs, ys, zs, nx, ny, nzl;
+  MUSCLE_EMG_PETSC(DMDAGetCorners(f.dm, &xs, &ys, &zs, &nx, &ny, &nzl));
+  f.stimulation = std::make_unique<Stimulation>(GridBox{xs, ys, zs, nx, ny, nzl});
+  f.stimulation->schedule(stimuli, nz);
+  f.solver = std::make_unique<OperatorSplitting>(f.dm, cell, d, s, *f.stimulation);
+  return f;
+}
+
+}  // namespace muscle_emg::test
