@@ -5,7 +5,8 @@
 #include <cmath>
 #include <functional>
 
-#include "../../unit/fiber/fiber_grid.hpp"
+#include "../../support/over_ranks.hpp"
+#include "../../unit/fiber/stimulated_fibers.hpp"
 #include "muscle_emg/fiber/monodomain_1d.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
 
@@ -30,12 +31,6 @@ double max_difference(DM dm, Vec parallel, Vec serial) {
   return d;
 }
 
-int ranks() {
-  int size = 1;
-  MPI_Comm_size(PETSC_COMM_WORLD, &size);
-  return size;
-}
-
 // A sharp initial profile: depolarized nodes near 1/3 of each fiber, different per fiber.
 void initial_profile(DM dm, Vec v) {
   PetscInt xs, ys, zs, nx, ny, nzl;
@@ -52,7 +47,7 @@ double diffusion_difference(MonodomainParameters::Solver solver, MonodomainParam
   MonodomainParameters p;
   p.solver = solver;
   p.mass = mass;
-  PetscDm dm = test::straight_fibers(PETSC_COMM_WORLD, fx, fy, nz, h, ranks());
+  PetscDm dm = test::straight_fibers(PETSC_COMM_WORLD, fx, fy, nz, h, test::ranks());
   PetscDm serial_dm = test::straight_fibers(PETSC_COMM_SELF, fx, fy, nz, h, 1);
   MonodomainParameters serial_p = p;
   serial_p.solver = MonodomainParameters::Solver::thomas;
@@ -100,24 +95,19 @@ TEST_CASE("fiber split along z: a propagating action potential agrees with one r
   spec.protocol = {StimulusProtocol::Kind::current, 400.0, 0.2};
   stimuli.stimuli.push_back(spec);
   auto run = [&](MPI_Comm comm, int pz, MonodomainParameters::Solver solver) {
-    auto dm = std::make_shared<PetscDm>(test::straight_fibers(comm, fx, fy, nz, h, pz));
-    PetscInt xs, ys, zs, nx, ny, nzl;
-    MUSCLE_EMG_PETSC(DMDAGetCorners(*dm, &xs, &ys, &zs, &nx, &ny, &nzl));
-    auto stimulation = std::make_shared<Stimulation>(GridBox{xs, ys, zs, nx, ny, nzl});
-    stimulation->schedule(stimuli, nz);
     MonodomainParameters d = diffusion;
     d.solver = solver;
-    auto fiber = std::make_shared<OperatorSplitting>(*dm, cell, d, splitting, *stimulation);
-    fiber->advance_to(2.0);  // the AP has travelled about 0.5 cm, across the cut at the middle
-    return std::make_tuple(dm, stimulation, fiber);
+    auto fibers = test::stimulated_fibers(comm, fx, fy, nz, h, pz, cell, d, splitting, stimuli);
+    fibers.solver->advance_to(2.0);  // the AP has travelled about 0.5 cm, across the cut at the middle
+    return fibers;
   };
   auto [sdm, sstim, serial] = run(PETSC_COMM_SELF, 1, MonodomainParameters::Solver::thomas);
   for (auto solver : {MonodomainParameters::Solver::thomas, MonodomainParameters::Solver::petsc_cg}) {
-    auto [pdm, pstim, parallel] = run(PETSC_COMM_WORLD, ranks(), solver);
+    auto [pdm, pstim, parallel] = run(PETSC_COMM_WORLD, test::ranks(), solver);
     PetscReal peak = 0;
     MUSCLE_EMG_PETSC(VecMax(parallel->vm(), nullptr, &peak));
     CHECK(peak > 0.0);  // an action potential is on the way
     const double tolerance = solver == MonodomainParameters::Solver::thomas ? 1e-8 : 1e-6;
-    CHECK(max_difference(*pdm, parallel->vm(), serial->vm()) < tolerance);
+    CHECK(max_difference(pdm, parallel->vm(), serial->vm()) < tolerance);
   }
 }
