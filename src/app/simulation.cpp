@@ -145,13 +145,7 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
     planned_ranks = command_line.dry_run_ranks;
     if (per_node == 0) per_node = planned_ranks;
   } else if (per_node == 0) {
-    int rank = 0;
-    MPI_Comm_rank(comm, &rank);
-    MPI_Comm node;
-    MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
-    MPI_Comm_size(node, &per_node);
-    MPI_Comm_free(&node);
-    MPI_Allreduce(MPI_IN_PLACE, &per_node, 1, MPI_INT, MPI_MIN, comm);
+    per_node = ranks_per_node(comm);
   }
   try {
     decomposition_ = MuscleMesh::plan(mesh_parameters_, planned_ranks, per_node);

@@ -131,6 +131,17 @@ int max_parts(PetscInt fibers, PetscInt stride) { return static_cast<int>(std::m
 
 }  // namespace
 
+int ranks_per_node(MPI_Comm comm) {
+  int rank = 0, per_node = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm node;
+  MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
+  MPI_Comm_size(node, &per_node);
+  MPI_Comm_free(&node);
+  MPI_Allreduce(MPI_IN_PLACE, &per_node, 1, MPI_INT, MPI_MIN, comm);
+  return per_node;
+}
+
 Decomposition MuscleMesh::plan(const MeshParameters& p, int ranks, int ranks_per_node) {
   const MeshSizes m = MeshSizes::of(p);
   if (p.requested.px > 0) {
@@ -168,14 +179,7 @@ MuscleMesh::MuscleMesh(const MeshParameters& parameters, MPI_Comm comm)
   int ranks = 0, rank = 0;
   MPI_Comm_size(comm, &ranks);
   MPI_Comm_rank(comm, &rank);
-  int per_node = parameters.ranks_per_node;
-  if (per_node == 0) {
-    MPI_Comm node;
-    MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
-    MPI_Comm_size(node, &per_node);
-    MPI_Comm_free(&node);
-    MPI_Allreduce(MPI_IN_PLACE, &per_node, 1, MPI_INT, MPI_MIN, comm);
-  }
+  const int per_node = parameters.ranks_per_node > 0 ? parameters.ranks_per_node : ranks_per_node(comm);
   decomposition_ = plan(parameters, ranks, per_node);
   const Decomposition& d = decomposition_;
 

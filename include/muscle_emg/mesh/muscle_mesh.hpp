@@ -70,6 +70,9 @@ struct MeshSizes {
   static MeshSizes of(const MeshParameters& p);
 };
 
+/// Collective. Ranks per compute node (the fewest on any node), from MPI's shared-memory split.
+int ranks_per_node(MPI_Comm comm);
+
 class MuscleMesh {
  public:
   /// Collective on `comm`. Builds both DMDAs with their coordinates, on a renumbered copy of
