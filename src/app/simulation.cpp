@@ -258,6 +258,7 @@ void Simulation::run() {
     }
   }
   long written = 0;
+  bool solved_since_write = false;
   auto write = [&](double t) {
     auto scope = timer.scope("output");
     if (fibers_out) {
@@ -267,14 +268,19 @@ void Simulation::run() {
       }
       fibers_out->write_step(t, fields);
     }
-    // The 3D fields of the latest phi_e solve (and the Vm projected for it).
-    if (volume_out) volume_out->write_step(t, {{"Vm", emg->volume_vm, 1}, {"phi_e", emg->potential.phi_e(), 1}});
+    // The 3D fields of the latest phi_e solve (and the Vm projected for it), once per solve:
+    // when volume.dt exceeds output.interval, repeating an unchanged phi_e would only cost I/O.
+    if (volume_out && solved_since_write) {
+      volume_out->write_step(t, {{"Vm", emg->volume_vm, 1}, {"phi_e", emg->potential.phi_e(), 1}});
+      solved_since_write = false;
+    }
     if (++written % 10 == 0) emg->emg.flush();  // as GridSeries: an MPI file sync is dear
   };
   auto solve_phi_e = [&](double t) {
     fibers->check_blowup();  // a NaN Vm would fail the 3D solve and hide the fiber's own message
     auto scope = timer.scope("3D");
     emg->solve_phi_e(fibers->vm(), t);
+    solved_since_write = true;
   };
 
   // The time loop, one splitting step at a time: stimulate, react (0D), diffuse (1D); solve
