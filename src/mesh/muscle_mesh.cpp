@@ -279,11 +279,9 @@ void MuscleMesh::locate_fiber_node(PetscInt i, PetscInt j, PetscInt k, PetscInt 
   ref[2] = static_cast<double>(k - sz * ez) / sz;
 }
 
-namespace {
-
-// Sets the coordinates of every owned node of `dm` (box `b`) to position(i, j, k) [cm].
-template <typename Position>
-void set_coordinates(DM dm, const GridBox& b, Position position) {
+void set_dmda_coordinates(DM dm, const std::function<Point3(PetscInt, PetscInt, PetscInt)>& position) {
+  GridBox b;
+  MUSCLE_EMG_PETSC(DMDAGetCorners(dm, &b.xs, &b.ys, &b.zs, &b.nx, &b.ny, &b.nz));
   MUSCLE_EMG_PETSC(DMDASetUniformCoordinates(dm, 0, 1, 0, 1, 0, 1));
   Vec coordinates = nullptr;
   MUSCLE_EMG_PETSC(DMGetCoordinates(dm, &coordinates));
@@ -300,20 +298,18 @@ void set_coordinates(DM dm, const GridBox& b, Position position) {
   MUSCLE_EMG_PETSC(DMSetCoordinates(dm, coordinates));  // invalidates the cached local copy
 }
 
-}  // namespace
-
 void MuscleMesh::set_fiber_coordinates() {
   const double hx = 2.0 / static_cast<double>(sizes_.fibers_x - 1);
   const double hy = 2.0 / static_cast<double>(sizes_.fibers_y - 1);
   const double hz = parameters_.geometry.length / static_cast<double>(sizes_.fiber_nodes - 1);
-  set_coordinates(fiber_dm_, fiber_box_, [&](PetscInt i, PetscInt j, PetscInt k) {
+  set_dmda_coordinates(fiber_dm_, [&](PetscInt i, PetscInt j, PetscInt k) {
     return geometry_.muscle_point(-1.0 + hx * i, -1.0 + hy * j, hz * k);
   });
 }
 
 void MuscleMesh::set_volume_coordinates() {
   const double hz = parameters_.geometry.length / static_cast<double>(sizes_.elements_z);
-  set_coordinates(volume_dm_, volume_box_, [&](PetscInt i, PetscInt j, PetscInt k) {
+  set_dmda_coordinates(volume_dm_, [&](PetscInt i, PetscInt j, PetscInt k) {
     const auto ax = volume_axis(i, sizes_.elements_x);
     const auto ay = volume_axis(j, sizes_.elements_y);
     return geometry_.layer_point(ax[0], ay[0], ax[1], ay[1], ax[2], ay[2], hz * k);

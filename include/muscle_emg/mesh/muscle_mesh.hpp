@@ -18,6 +18,7 @@
 
 #include <petscdmda.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,10 @@ struct MeshSizes {
   PetscInt volume_nodes() const { return volume_x * volume_y * volume_z; }
   static MeshSizes of(const MeshParameters& p);
 };
+
+/// Collective. Sets every owned node's coordinates of the 3D DMDA `dm` to position(i, j, k) [cm]
+/// (global node indices) and refreshes its ghosted copy.
+void set_dmda_coordinates(DM dm, const std::function<Point3(PetscInt, PetscInt, PetscInt)>& position);
 
 /// Collective. Ranks per compute node (the fewest on any node), from MPI's shared-memory split.
 int ranks_per_node(MPI_Comm comm);

@@ -6,6 +6,7 @@
 #include <array>
 #include <functional>
 
+#include "muscle_emg/mesh/muscle_mesh.hpp"
 #include "muscle_emg/util/petsc.hpp"
 
 namespace muscle_emg::test {
@@ -19,22 +20,7 @@ inline PetscDm fiber_grid(MPI_Comm comm, PetscInt fx, PetscInt fy, PetscInt nz, 
                                 fx, fy, nz, PETSC_DECIDE, PETSC_DECIDE, pz, 1, 1, nullptr, nullptr, nullptr,
                                 dm.out()));
   MUSCLE_EMG_PETSC(DMSetUp(dm));
-  MUSCLE_EMG_PETSC(DMDASetUniformCoordinates(dm, 0, 1, 0, 1, 0, 1));
-  Vec c = nullptr;
-  MUSCLE_EMG_PETSC(DMGetCoordinates(dm, &c));
-  PetscInt xs, ys, zs, nx, ny, nzl;
-  MUSCLE_EMG_PETSC(DMDAGetCorners(dm, &xs, &ys, &zs, &nx, &ny, &nzl));
-  {
-    VecWriteView v(c);
-    PetscInt n = 0;
-    for (PetscInt k = zs; k < zs + nzl; ++k)
-      for (PetscInt j = ys; j < ys + ny; ++j)
-        for (PetscInt i = xs; i < xs + nx; ++i, ++n) {
-          const auto p = position(i, j, k);
-          for (int d = 0; d < 3; ++d) v[3 * n + d] = p[d];
-        }
-  }
-  MUSCLE_EMG_PETSC(DMSetCoordinates(dm, c));  // refreshes the local (ghosted) coordinates
+  set_dmda_coordinates(dm, position);
   return dm;
 }
 
