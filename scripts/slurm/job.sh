@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# The body of the SLURM job templates (one-node.sbatch, multi-node.sbatch); runs inside the job:
+#   job.sh SCENARIO.yaml [muscle-emg options: --set k=v ... --output DIR --restart DIR]
+# - The executable is MUSCLE_EMG_ROOT/build/bin/muscle-emg (or MUSCLE_EMG_ROOT/bin/muscle-emg,
+#   or muscle-emg on PATH), whatever folder the scenario is in.
+# - Without --output or --restart the output goes to a new folder named for the scenario and the
+#   job (SCENARIO-JOBID under output/): a job never writes into an earlier run's folder (and
+#   muscle-emg itself refuses one unless --restart or --overwrite is given).
+# - Ranks start with srun --mpi=pmix (Debian's Open MPI has PMIx only), block placement: the
+#   ranks of one fiber are consecutive, so they share a node.
+# - SIGTERM (scancel, time limit) and SIGUSR1 (--signal=USR1@N) reach the ranks through srun:
+#   each finishes its step, writes a checkpoint and exits 75. This shell waits for them (a
+#   batch shell that died first would have the job's processes killed before the checkpoint),
+#   forwards a USR1 that only it received (--signal=B:USR1@N, scancel -b), and prints how to
+#   resume. Its exit status is muscle-emg's: 0 done, 2 bad input, 75 interrupted with a
+#   checkpoint (docs/cluster.md).
+set -uo pipefail
+
+scenario=${1:?usage: job.sh SCENARIO.yaml [muscle-emg options]}
+shift
+root=${MUSCLE_EMG_ROOT:?job.sh: set MUSCLE_EMG_ROOT to the muscle-emg folder (the one holding build/bin/muscle-emg)}
+exe=
+for candidate in "$root/build/bin/muscle-emg" "$root/bin/muscle-emg" "$(command -v muscle-emg || true)"; do
+  [ -n "$candidate" ] && [ -x "$candidate" ] && { exe=$candidate; break; }
+done
+[ -n "$exe" ] || { echo "job.sh: no muscle-emg executable under $root/build/bin or $root/bin, nor on PATH (build it: $root/scripts/setup)" >&2; exit 2; }
+[ -f "$scenario" ] || { echo "job.sh: scenario $scenario not found (relative paths are from the submit folder $(pwd))" >&2; exit 2; }
+
+output=
+restart=
+args=("$@")
+for ((i = 0; i < ${#args[@]}; i++)); do
+  case ${args[i]} in
+    --output) output=${args[i + 1]:-} ;;
+    --output=*) output=${args[i]#--output=} ;;
+    --restart) restart=${args[i + 1]:-} ;;
+    --restart=*) restart=${args[i]#--restart=} ;;
+  esac
+done
+if [ -z "$output" ] && [ -z "$restart" ]; then
+  name=$(basename "$scenario")
+  output=output/${name%.*}-${SLURM_JOB_ID:-$$}
+  args+=(--output "$output")
+fi
+run_dir=${restart:-$output}
+
+jobid=${SLURM_JOB_ID:-none}
+echo "job $jobid: $exe $scenario ${args[*]} on ${SLURM_NTASKS:-?} ranks, ${SLURM_JOB_NUM_NODES:-?} node(s); output $run_dir"
+
+launcher=(srun --mpi=pmix --distribution=block:block --kill-on-bad-exit=1)
+[ -n "${SLURM_JOB_ID:-}" ] || launcher=(mpirun --oversubscribe) # outside SLURM (a try on a workstation)
+
+"${launcher[@]}" "$exe" "$scenario" "${args[@]}" &
+pid=$!
+trap 'echo "job $jobid: SIGTERM: muscle-emg checkpoints and stops"' TERM
+trap 'echo "job $jobid: SIGUSR1: muscle-emg checkpoints and stops"; kill -USR1 "$pid" 2>/dev/null' USR1
+# wait returns early when a trapped signal arrives: wait again until the launcher has ended.
+status=0
+while :; do
+  wait "$pid"
+  status=$?
+  kill -0 "$pid" 2>/dev/null || break
+done
+trap - TERM USR1
+
+case $status in
+  0) echo "job $jobid: done, output in $run_dir" ;;
+  75)
+    self=$(scontrol show job "$jobid" 2>/dev/null | sed -n 's/^ *Command=//p' | head -n 1)
+    echo "job $jobid: interrupted with a checkpoint in $run_dir; resume with:"
+    resume=("${args[@]}")
+    [ -n "$restart" ] || resume+=(--restart "$run_dir")
+    echo "  sbatch ${self:-TEMPLATE} $scenario ${resume[*]}"
+    ;;
+  *) echo "job $jobid: muscle-emg ended with status $status (see $run_dir/run.log)" ;;
+esac
+exit "$status"
