@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# test_view.sh BINARY SOURCE WORK: runs the demo (its first 10 ms: the first motor units fire
+# and their action potentials travel) on 2 ranks, draws it with scripts/view.py (headless, under
+# xvfb-run), and checks the picture and the state files (check_view.py).
+set -euo pipefail
+bin=$1 src=$2 work=$3
+for tool in pvbatch xvfb-run; do
+  command -v "$tool" >/dev/null || { echo "$tool not installed (scripts/setup --test-deps): skipped"; exit 77; }
+done
+rm -rf "$work" && mkdir -p "$work"
+"$src/tests/support/mpirun.sh" 2 "$bin" "$src/inputs/demo.yaml" --output "$work/demo" \
+  --set simulation.end_time=10ms >/dev/null
+"$src/scripts/view.py" "$work/demo"
+test -s "$work/demo/view.png" && test -s "$work/demo/view.pvsm"
+xvfb-run -a -s "-screen 0 1600x700x24" pvbatch "$src/tests/system/paraview/check_view.py" "$work/demo" "$work/demo/view.png"
