@@ -2,9 +2,9 @@
 
 #include <petscsys.h>
 
+#include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 #include <iostream>
 
 #include "muscle_emg/app/emg_phase.hpp"
@@ -13,8 +13,8 @@
 #include "muscle_emg/io/emg_file.hpp"
 #include "muscle_emg/io/grid_series.hpp"
 #include "muscle_emg/io/motor_unit_record.hpp"
-#include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/io/run_report.hpp"
+#include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/util/error.hpp"
 #include "muscle_emg/util/phase_timer.hpp"
 #include "muscle_emg/volume/fiber_to_volume.hpp"
@@ -56,7 +56,6 @@ FiberModelParameters FiberModelParameters::from(const ScenarioView& s, const Mes
 
 Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
     : comm_(comm),
-      command_line_(command_line),
       scenario_(Scenario::from_file(command_line.scenario_file, command_line.overrides, scenario_registry())),
       mesh_parameters_(MeshParameters::from(scenario_)),
       run_parameters_(RunParameters::from(scenario_)),
@@ -65,6 +64,7 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
       electrode_parameters_(ElectrodeParameters::from(scenario_)),
       motor_parameters_(MotorUnitParameters::from(scenario_)) {
   MPI_Comm_size(comm, &ranks_);
+  MPI_Comm_rank(comm, &rank_);
   if (!command_line.output_dir.empty()) run_parameters_.directory = command_line.output_dir;
   int planned_ranks = ranks_;
   int per_node = mesh_parameters_.ranks_per_node;
@@ -90,181 +90,211 @@ void Simulation::report_dry_run(std::ostream& out) const {
 }
 
 void Simulation::run() {
-  PhaseTimer timer;
-  RunLog log(comm_);
-  int rank = 0;
-  MPI_Comm_rank(comm_, &rank);
-  const std::string dir = run_parameters_.directory;
-
-  std::unique_ptr<MuscleMesh> mesh;
-  {
-    auto scope = timer.scope("init");
-    if (rank == 0) std::filesystem::create_directories(dir);
-    MPI_Barrier(comm_);
-    log.open(dir + "/run.log");
-    log.info(fmt::format("muscle-emg {}: {} on {} ranks", MUSCLE_EMG_VERSION, scenario_.file(), ranks_));
-    mesh = std::make_unique<MuscleMesh>(mesh_parameters_, comm_);
-    log.info("decomposition " + mesh->decomposition().text());
-  }
-  std::unique_ptr<MotorUnits> motor_units;
-  if (motor_parameters_.enabled) {
-    {
-      auto scope = timer.scope("init");
-      motor_units = std::make_unique<MotorUnits>(motor_parameters_, FiberColumns::of(*mesh),
-                                                 run_parameters_.end_time, comm_);
-    }
-    auto scope = timer.scope("output");
-    write_motor_units_h5(dir + "/motor_units.h5", *motor_units, mesh->geometry(), comm_);
-    write_firings_csv(dir + "/firings.csv", motor_units->firing_times(), comm_);
-    log.info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv", motor_units->pool().count()));
-  }
-
-  // The fibers: stimuli scheduled on each rank's own nodes, all nodes at rest at t = 0.
-  std::unique_ptr<Stimulation> stimulation;
-  std::unique_ptr<OperatorSplitting> fibers;
-  {
-    auto scope = timer.scope("init");
-    stimulation = std::make_unique<Stimulation>(mesh->fiber_box());
-    stimulation->schedule(fiber_parameters_.stimuli, mesh->sizes().fiber_nodes);
-    fibers = std::make_unique<OperatorSplitting>(mesh->fiber_dm(), fiber_parameters_.cell, fiber_parameters_.diffusion,
-                                                 fiber_parameters_.splitting, *stimulation, &timer);
-  }
-  // Motor units drive the fibers: each firing stimulates its MU's fibers at their junctions,
-  // handed to the Stimulation in windows ahead of the time loop.
-  std::unique_ptr<MotorUnitStimulation> motor_stimulation;
-  if (motor_units) motor_stimulation = std::make_unique<MotorUnitStimulation>(*motor_units, *stimulation);
-  constexpr double motor_window = 1.0;  // [ms]
-  auto stimulate = [&](double t_next) {
-    while (motor_stimulation && motor_stimulation->scheduled_until() <= t_next) {
-      motor_stimulation->schedule_until(motor_stimulation->scheduled_until() + motor_window);
-    }
-  };
-  FiberProbes probes(fiber_parameters_.probes, mesh->fiber_dm());
-
-  std::unique_ptr<EmgPhase> emg;
-  {
-    auto scope = timer.scope("3D");
-    emg = std::make_unique<EmgPhase>(*mesh, volume_parameters_, electrode_parameters_, dir);
-    log.info(fmt::format("3D: potential flow in {} CG iterations; {} electrodes, a phi_e solve every {} ms",
-                         emg->flow.iterations(), emg->electrodes.size(), volume_parameters_.dt));
-  }
-  std::unique_ptr<GridSeries> fibers_out, volume_out;
-  {
-    auto scope = timer.scope("output");
-    if (run_parameters_.write_fibers) {
-      fibers_out = std::make_unique<GridSeries>(dir, "fibers", mesh->fiber_dm(), GridSeries::Topology::fibers, mesh->comm());
-    }
-    if (run_parameters_.write_volume) {
-      volume_out = std::make_unique<GridSeries>(dir, "volume", mesh->volume_dm(), GridSeries::Topology::hexahedra, mesh->comm());
-      std::vector<double> tissue;
-      const GridBox& e = volume_out->element_box();
-      for (PetscInt k = 0; k < e.nz; ++k)
-        for (PetscInt j = e.ys; j < e.ys + e.ny; ++j)
-          for (PetscInt i = e.xs; i < e.xs + e.nx; ++i) tissue.push_back(mesh->element_tissue(i, j));
-      volume_out->write_cell_field("tissue", tissue, 1);
-      volume_out->write_cell_field("fiber_direction", emg->flow.directions_flat(), 3);
-    }
-  }
-  long written = 0;
-  bool solved_since_write = false;
-  auto write = [&](double t) {
-    auto scope = timer.scope("output");
-    if (fibers_out) {
-      std::vector<GridSeries::Field> fields{{"Vm", fibers->vm(), 1}};
-      if (run_parameters_.write_gates) {
-        for (int g = 1; g <= 3; ++g) fields.push_back({std::string(1, "Vmhn"[g]), fibers->state(g), 1});
-      }
-      fibers_out->write_step(t, fields);
-    }
-    // The 3D fields of the latest phi_e solve (and the Vm projected for it), once per solve:
-    // when volume.dt exceeds output.interval, repeating an unchanged phi_e would only cost I/O.
-    if (volume_out && solved_since_write) {
-      volume_out->write_step(t, {{"Vm", emg->volume_vm, 1}, {"phi_e", emg->potential.phi_e(), 1}});
-      solved_since_write = false;
-    }
-    if (++written % 10 == 0) emg->emg.flush();  // as GridSeries: an MPI file sync is dear
-  };
-  auto solve_phi_e = [&](double t) {
-    fibers->check_blowup();  // a NaN Vm would fail the 3D solve and hide the fiber's own message
-    auto scope = timer.scope("3D");
-    emg->solve_phi_e(fibers->vm(), t);
-    solved_since_write = true;
-  };
-
-  // The time loop, one splitting step at a time: stimulate, react (0D), diffuse (1D); solve
-  // phi_e (3D) and sample the electrodes every volume.dt; write every output interval.
-  const double dt = fiber_parameters_.splitting.dt_splitting;
-  // Output times, 3D solve times and the end fall on the nearest splitting step (the end on
-  // the next one), each written with its true time.
-  const auto steps = static_cast<long>(std::ceil(run_parameters_.end_time / dt - 1e-9));
-  auto output_step = [&](long k) { return std::llround(static_cast<double>(k) * run_parameters_.output_interval / dt); };
-  auto solve_step = [&](long k) { return std::llround(static_cast<double>(k) * volume_parameters_.dt / dt); };
-  long outputs = 1, solves = 1;
-  log.info(fmt::format("fibers: {} splitting, dt_0D {:g} us, dt_1D {:g} us, dt {:g} us, {} steps",
-                       fiber_parameters_.splitting.scheme == SplittingParameters::Scheme::strang ? "Strang" : "Godunov",
-                       1e3 * fiber_parameters_.splitting.dt_0d, 1e3 * fiber_parameters_.splitting.dt_1d, 1e3 * dt, steps));
-  probes.record(0.0, fibers->vm());
+  open_output();
+  build_mesh();
+  build_motor_units();
+  build_fibers();
+  build_emg();
+  open_series();
   try {
-    solve_phi_e(0.0);
-    write(0.0);
-    for (long n = 1; n <= steps; ++n) {
-      stimulate(fibers->time() + dt);  // motor-unit firings of the coming step
-      fibers->step();                  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
-      probes.record(fibers->time(), fibers->vm());
-      if (n >= solve_step(solves)) {
-        solve_phi_e(fibers->time());
-        while (solve_step(solves) <= n) ++solves;
-      }
-      if (n >= output_step(outputs) || n == steps) {
-        write(fibers->time());
-        if (outputs % 10 == 0) log.info(fmt::format("t = {:g} ms", fibers->time()));
-        while (output_step(outputs) <= n) ++outputs;
-      }
-    }
-    fibers->check_blowup();
+    time_loop();
   } catch (const RuntimeError&) {
-    probes.write(dir, comm_);  // the traces up to a blow-up are what its user needs
+    probes_->write(run_parameters_.directory, comm_);  // the traces up to a blow-up are what its user needs
     throw;
   }
-  {
-    auto scope = timer.scope("output");
-    probes.write(dir, comm_);
-    fibers_out.reset();
-    volume_out.reset();
-    emg->emg.close();
-  }
+  finish();
+}
 
-  const MeshSizes& m = mesh->sizes();
+void Simulation::open_output() {
+  timer_ = std::make_unique<PhaseTimer>();
+  log_ = std::make_unique<RunLog>(comm_);
+  auto scope = timer_->scope("init");
+  const std::string& dir = run_parameters_.directory;
+  if (rank_ == 0) std::filesystem::create_directories(dir);
+  MPI_Barrier(comm_);
+  log_->open(dir + "/run.log");
+  log_->info(fmt::format("muscle-emg {}: {} on {} ranks", MUSCLE_EMG_VERSION, scenario_.file(), ranks_));
+}
+
+void Simulation::build_mesh() {
+  auto scope = timer_->scope("init");
+  mesh_ = std::make_unique<MuscleMesh>(mesh_parameters_, comm_);
+  log_->info("decomposition " + mesh_->decomposition().text());
+}
+
+void Simulation::build_motor_units() {
+  if (!motor_parameters_.enabled) return;
+  {
+    auto scope = timer_->scope("init");
+    motor_units_ = std::make_unique<MotorUnits>(motor_parameters_, FiberColumns::of(*mesh_),
+                                                run_parameters_.end_time, comm_);
+  }
+  auto scope = timer_->scope("output");
+  const std::string& dir = run_parameters_.directory;
+  write_motor_units_h5(dir + "/motor_units.h5", *motor_units_, mesh_->geometry(), comm_);
+  write_firings_csv(dir + "/firings.csv", motor_units_->firing_times(), comm_);
+  log_->info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv",
+                         motor_units_->pool().count()));
+}
+
+// The fibers: stimuli scheduled on each rank's own nodes, all nodes at rest at t = 0; motor
+// units drive them, each firing stimulating its MU's fibers at their junctions.
+void Simulation::build_fibers() {
+  auto scope = timer_->scope("init");
+  stimulation_ = std::make_unique<Stimulation>(mesh_->fiber_box());
+  stimulation_->schedule(fiber_parameters_.stimuli, mesh_->sizes().fiber_nodes);
+  fibers_ = std::make_unique<OperatorSplitting>(mesh_->fiber_dm(), fiber_parameters_.cell,
+                                                fiber_parameters_.diffusion, fiber_parameters_.splitting,
+                                                *stimulation_, timer_.get());
+  if (motor_units_) motor_stimulation_ = std::make_unique<MotorUnitStimulation>(*motor_units_, *stimulation_);
+  probes_ = std::make_unique<FiberProbes>(fiber_parameters_.probes, mesh_->fiber_dm());
+}
+
+void Simulation::build_emg() {
+  auto scope = timer_->scope("3D");
+  emg_ = std::make_unique<EmgPhase>(*mesh_, volume_parameters_, electrode_parameters_,
+                                    run_parameters_.directory);
+  log_->info(fmt::format("3D: potential flow in {} CG iterations; {} electrodes, a phi_e solve every {} ms",
+                         emg_->flow.iterations(), emg_->electrodes.size(), volume_parameters_.dt));
+}
+
+void Simulation::open_series() {
+  auto scope = timer_->scope("output");
+  const std::string& dir = run_parameters_.directory;
+  if (run_parameters_.write_fibers) {
+    fibers_out_ = std::make_unique<GridSeries>(dir, "fibers", mesh_->fiber_dm(), GridSeries::Topology::fibers,
+                                               mesh_->comm());
+  }
+  if (run_parameters_.write_volume) {
+    volume_out_ = std::make_unique<GridSeries>(dir, "volume", mesh_->volume_dm(),
+                                               GridSeries::Topology::hexahedra, mesh_->comm());
+    std::vector<double> tissue;
+    const GridBox& e = volume_out_->element_box();
+    for (PetscInt k = 0; k < e.nz; ++k)
+      for (PetscInt j = e.ys; j < e.ys + e.ny; ++j)
+        for (PetscInt i = e.xs; i < e.xs + e.nx; ++i) tissue.push_back(mesh_->element_tissue(i, j));
+    volume_out_->write_cell_field("tissue", tissue, 1);
+    volume_out_->write_cell_field("fiber_direction", emg_->flow.directions_flat(), 3);
+  }
+}
+
+// The motor-unit firings of the coming step, handed to the Stimulation in windows.
+void Simulation::stimulate(double t_next) {
+  constexpr double motor_window = 1.0;  // [ms]
+  while (motor_stimulation_ && motor_stimulation_->scheduled_until() <= t_next) {
+    motor_stimulation_->schedule_until(motor_stimulation_->scheduled_until() + motor_window);
+  }
+}
+
+void Simulation::solve_phi_e(double t) {
+  fibers_->check_blowup();  // a NaN Vm would fail the 3D solve and hide the fiber's own message
+  auto scope = timer_->scope("3D");
+  emg_->solve_phi_e(fibers_->vm(), t);
+  loop_.solved_since_write = true;
+}
+
+void Simulation::write_output(double t) {
+  auto scope = timer_->scope("output");
+  if (fibers_out_) {
+    std::vector<GridSeries::Field> fields{{"Vm", fibers_->vm(), 1}};
+    if (run_parameters_.write_gates) {
+      for (int g = 1; g <= 3; ++g) fields.push_back({std::string(1, "Vmhn"[g]), fibers_->state(g), 1});
+    }
+    fibers_out_->write_step(t, fields);
+  }
+  // The 3D fields of the latest phi_e solve (and the Vm projected for it), once per solve:
+  // when volume.dt exceeds output.interval, repeating an unchanged phi_e would only cost I/O.
+  if (volume_out_ && loop_.solved_since_write) {
+    volume_out_->write_step(t, {{"Vm", emg_->volume_vm, 1}, {"phi_e", emg_->potential.phi_e(), 1}});
+    loop_.solved_since_write = false;
+  }
+  if (++loop_.outputs_written % 10 == 0) emg_->emg.flush();  // as GridSeries: an MPI file sync is dear
+}
+
+// The time loop, one splitting step at a time: stimulate, react (0D), diffuse (1D); solve
+// phi_e (3D) and sample the electrodes every volume.dt; write every output interval. Output
+// times, 3D solve times and the end fall on the nearest splitting step (the end on the next
+// one), each written with its true time.
+void Simulation::time_loop() {
+  const SplittingParameters& splitting = fiber_parameters_.splitting;
+  const double dt = splitting.dt_splitting;
+  loop_.steps = static_cast<long>(std::ceil(run_parameters_.end_time / dt - 1e-9));
+  auto output_step = [&](long k) {
+    return std::llround(static_cast<double>(k) * run_parameters_.output_interval / dt);
+  };
+  auto solve_step = [&](long k) { return std::llround(static_cast<double>(k) * volume_parameters_.dt / dt); };
+  log_->info(fmt::format("fibers: {} splitting, dt_0D {:g} us, dt_1D {:g} us, dt {:g} us, {} steps",
+                         splitting.scheme == SplittingParameters::Scheme::strang ? "Strang" : "Godunov",
+                         1e3 * splitting.dt_0d, 1e3 * splitting.dt_1d, 1e3 * dt, loop_.steps));
+  probes_->record(0.0, fibers_->vm());
+  solve_phi_e(0.0);
+  write_output(0.0);
+  while (loop_.step < loop_.steps) {
+    stimulate(fibers_->time() + dt);  // motor-unit firings of the coming step
+    fibers_->step();                  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
+    const long n = ++loop_.step;
+    probes_->record(fibers_->time(), fibers_->vm());
+    if (n >= solve_step(loop_.next_solve)) {
+      solve_phi_e(fibers_->time());
+      while (solve_step(loop_.next_solve) <= n) ++loop_.next_solve;
+    }
+    if (n >= output_step(loop_.next_output) || n == loop_.steps) {
+      write_output(fibers_->time());
+      if (loop_.next_output % 10 == 0) log_->info(fmt::format("t = {:g} ms", fibers_->time()));
+      while (output_step(loop_.next_output) <= n) ++loop_.next_output;
+    }
+  }
+  fibers_->check_blowup();
+}
+
+void Simulation::finish() {
+  const std::string& dir = run_parameters_.directory;
+  {
+    auto scope = timer_->scope("output");
+    probes_->write(dir, comm_);
+    fibers_out_.reset();
+    volume_out_.reset();
+    emg_->emg.close();
+  }
+  const MeshSizes& m = mesh_->sizes();
   nlohmann::json summary;
   summary["version"] = MUSCLE_EMG_VERSION;
   summary["scenario_file"] = scenario_.file();
   summary["scenario"] = scenario_.resolved();
   summary["ranks"] = ranks_;
-  summary["decomposition"] = {{"px", mesh->decomposition().px}, {"py", mesh->decomposition().py},
-                              {"pz", mesh->decomposition().pz}};
-  summary["dofs"] = {{"fiber_nodes", m.fiber_grid_nodes()}, {"0D", 4 * m.fiber_grid_nodes()},
-                     {"1D", m.fiber_grid_nodes()}, {"3D", m.volume_nodes()}};
-  summary["phase_seconds"] = phase_summary(timer, comm_);
+  summary["decomposition"] = {{"px", mesh_->decomposition().px},
+                              {"py", mesh_->decomposition().py},
+                              {"pz", mesh_->decomposition().pz}};
+  summary["dofs"] = {{"fiber_nodes", m.fiber_grid_nodes()},
+                     {"0D", 4 * m.fiber_grid_nodes()},
+                     {"1D", m.fiber_grid_nodes()},
+                     {"3D", m.volume_nodes()}};
+  summary["phase_seconds"] = phase_summary(*timer_, comm_);
+  const ExtracellularPotential& potential = emg_->potential;
   summary["solver_iterations"] = {
-      {"potential_flow", emg->flow.iterations()},
-      {"phi_e", {{"solves", emg->potential.solves()}, {"total", emg->potential.total_iterations()},
-                 {"mean", emg->potential.solves() ? static_cast<double>(emg->potential.total_iterations()) /
-                                                        static_cast<double>(emg->potential.solves())
-                                                  : 0.0}}}};
+      {"potential_flow", emg_->flow.iterations()},
+      {"phi_e",
+       {{"solves", potential.solves()},
+        {"total", potential.total_iterations()},
+        {"mean", potential.solves() ? static_cast<double>(potential.total_iterations()) /
+                                          static_cast<double>(potential.solves())
+                                    : 0.0}}}};
   summary["peak_memory_bytes"] = reduce_stats(peak_memory_bytes(), comm_);
   const bool cg = fiber_parameters_.diffusion.solver == MonodomainParameters::Solver::petsc_cg;
   summary["fiber"] = {{"solver", cg ? "petsc_cg" : "thomas"},
-                      {"splitting_steps", fibers->steps()},
-                      {"iterations_last_1d_solve", fibers->diffusion().last_iterations()},
-                      {"bytes_per_node", fibers->bytes_per_node()}};
+                      {"splitting_steps", fibers_->steps()},
+                      {"iterations_last_1d_solve", fibers_->diffusion().last_iterations()},
+                      {"bytes_per_node", fibers_->bytes_per_node()}};
   write_json(dir + "/summary.json", summary, comm_);
   for (const auto& [phase, stats] : summary["phase_seconds"].items()) {
-    log.info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));
+    log_->info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));
   }
-  log.info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average", emg->potential.solves(),
-                       summary["solver_iterations"]["phi_e"]["mean"].get<double>()));
-  log.info(fmt::format("output in {}: fibers.xdmf, volume.xdmf (ParaView: File > Open, pick the Xdmf3 reader), "
-                       "emg.h5 (scripts/plot_emg.py draws it)", dir));
+  log_->info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average", potential.solves(),
+                         summary["solver_iterations"]["phi_e"]["mean"].get<double>()));
+  log_->info(
+      fmt::format("output in {}: fibers.xdmf, volume.xdmf (ParaView: File > Open, pick the Xdmf3 reader), "
+                  "emg.h5 (scripts/plot_emg.py draws it)",
+                  dir));
 }
 
 }  // namespace muscle_emg

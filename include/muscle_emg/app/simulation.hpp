@@ -49,6 +49,24 @@ struct RunParameters {
   static RunParameters from(const ScenarioView& scenario);
 };
 
+class EmgPhase;
+class GridSeries;
+class MotorUnitStimulation;
+class RunLog;
+
+/// The time loop's counters: everything besides the distributed states that says where a run
+/// is (what a checkpoint records beside the fiber states, phi_e and the outputs).
+struct LoopState {
+  long step = 0;                    ///< splitting steps taken
+  long steps = 0;                   ///< splitting steps of the whole run
+  long next_output = 1;             ///< index of the next output time (k output.interval)
+  long next_solve = 1;              ///< index of the next phi_e solve time (k volume.dt)
+  long outputs_written = 0;         ///< output steps written (fibers.h5 and emg flushes)
+  bool solved_since_write = false;  ///< a phi_e solve not yet in volume.h5
+};
+
+/// A run: the scenario, and the parts built from it (mesh, motor units, fibers, the 3D EMG
+/// phase, outputs, probes) owned here, built in named phases by run().
 class Simulation {
  public:
   /// Collective. Loads and validates the scenario (throws InputError), plans the decomposition.
@@ -62,8 +80,22 @@ class Simulation {
   void run();
 
  private:
+  // The phases of run(), in order; each builds the parts it names.
+  void open_output();
+  void build_mesh();
+  void build_motor_units();
+  void build_fibers();
+  void build_emg();
+  void open_series();
+  void time_loop();
+  void finish();
+
+  // Parts of the time loop.
+  void stimulate(double t_next);
+  void solve_phi_e(double t);
+  void write_output(double t);
+
   MPI_Comm comm_;
-  CommandLine command_line_;
   Scenario scenario_;
   MeshParameters mesh_parameters_;
   RunParameters run_parameters_;
@@ -72,7 +104,21 @@ class Simulation {
   ElectrodeParameters electrode_parameters_;
   MotorUnitParameters motor_parameters_;
   int ranks_ = 1;
+  int rank_ = 0;
   Decomposition decomposition_;
+
+  // The run's parts, built by run()'s phases (null until then, or when switched off).
+  std::unique_ptr<PhaseTimer> timer_;
+  std::unique_ptr<RunLog> log_;
+  std::unique_ptr<MuscleMesh> mesh_;
+  std::unique_ptr<MotorUnits> motor_units_;
+  std::unique_ptr<Stimulation> stimulation_;
+  std::unique_ptr<OperatorSplitting> fibers_;
+  std::unique_ptr<MotorUnitStimulation> motor_stimulation_;
+  std::unique_ptr<FiberProbes> probes_;
+  std::unique_ptr<EmgPhase> emg_;
+  std::unique_ptr<GridSeries> fibers_out_, volume_out_;
+  LoopState loop_;
 };
 
 }  // namespace muscle_emg
