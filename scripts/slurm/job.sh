@@ -66,11 +66,10 @@ trap - TERM USR1
 case $status in
   0) echo "job $jobid: done, output in $run_dir" ;;
   75)
-    self=$(scontrol show job "$jobid" 2>/dev/null | sed -n 's/^ *Command=//p' | head -n 1)
     echo "job $jobid: interrupted with a checkpoint in $run_dir; resume with:"
     resume=("${args[@]}")
     [ -n "$restart" ] || resume+=(--restart "$run_dir")
-    echo "  sbatch ${self:-TEMPLATE} $scenario ${resume[*]}"
+    echo "  sbatch ${MUSCLE_EMG_TEMPLATE:-TEMPLATE} $scenario ${resume[*]}"
     ;;
   *) echo "job $jobid: muscle-emg ended with status $status (see $run_dir/run.log)" ;;
 esac

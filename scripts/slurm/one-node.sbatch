@@ -16,6 +16,7 @@
 # (sbatch runs a copy of it; the job's Command is the original path and the arguments).
 self=$([ -n "${SLURM_JOB_ID:-}" ] && scontrol show job "$SLURM_JOB_ID" | sed -n 's/^ *Command=//p')
 [ $# -eq 0 ] || self=${self%" $*"}
-export MUSCLE_EMG_ROOT=${MUSCLE_EMG_ROOT:-$(cd "$(dirname "${self:-$0}")/../.." && pwd)}
+export MUSCLE_EMG_TEMPLATE=${self:-$0} # for the resume line job.sh prints
+export MUSCLE_EMG_ROOT=${MUSCLE_EMG_ROOT:-$(cd "$(dirname "$MUSCLE_EMG_TEMPLATE")/../.." && pwd)}
 [ -x "$MUSCLE_EMG_ROOT/scripts/slurm/job.sh" ] || { echo "no $MUSCLE_EMG_ROOT/scripts/slurm/job.sh: set MUSCLE_EMG_ROOT to the muscle-emg folder" >&2; exit 2; }
 exec "$MUSCLE_EMG_ROOT/scripts/slurm/job.sh" "$@"
