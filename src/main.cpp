@@ -25,12 +25,16 @@ int main(int argc, char** argv) {
       if (cli.dry_run) {
         simulation.report_dry_run(std::cout);
       } else {
-        simulation.run();
+        status = simulation.run();
       }
     }
   } catch (const InputError& e) {
     if (rank == 0) std::cerr << "error: " << e.what() << '\n';
     status = 2;
+  } catch (const CollectiveError& e) {
+    // Every rank met it together and flushed its output: one message, exit 1.
+    if (rank == 0) std::cerr << "error: " << e.what() << '\n';
+    status = 1;
   } catch (const std::exception& e) {
     // A runtime failure may strike one rank while the others wait in a collective call:
     // report it and take the whole job down rather than hang.

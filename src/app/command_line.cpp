@@ -14,9 +14,10 @@ CommandLine CommandLine::parse(int argc, char** argv) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   CommandLine cl;
-  CLI::App app{"muscle-emg: simulates the electrical activation of a skeletal muscle and its EMG.\n"
-               "Run under mpirun or srun; every setting is in the YAML scenario (docs/scenario.md).",
-               "muscle-emg"};
+  CLI::App app{
+      "muscle-emg: simulates the electrical activation of a skeletal muscle and its EMG.\n"
+      "Run under mpirun or srun; every setting is in the YAML scenario (docs/scenario.md).",
+      "muscle-emg"};
   bool version = false;
   bool reference = false;
   app.add_option("scenario", cl.scenario_file, "The scenario (YAML) to run");
@@ -24,6 +25,11 @@ CommandLine CommandLine::parse(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   app.add_option("--output", cl.output_dir, "Output directory (default: the scenario's output.directory)")
       ->type_name("DIR");
+  app.add_option(
+         "--restart", cl.restart_dir,
+         "Continue the run whose output directory is DIR from its newest checkpoint, appending to its output")
+      ->type_name("DIR");
+  app.add_flag("--overwrite", cl.overwrite, "Replace the output of an earlier run in the output directory");
   app.add_flag("--dry-run", cl.dry_run,
                "Validate, print the decomposition, DOF counts and memory per rank, and exit");
   app.add_option("--ranks", cl.dry_run_ranks, "With --dry-run: size the job for N ranks instead")
@@ -50,6 +56,14 @@ CommandLine CommandLine::parse(int argc, char** argv) {
     throw InputError("command line: no scenario given (expected muscle-emg SCENARIO.yaml; see --help)");
   }
   if (cl.dry_run_ranks > 0 && !cl.dry_run) throw InputError("command line: --ranks needs --dry-run");
+  if (!cl.restart_dir.empty() && cl.overwrite) {
+    throw InputError(
+        "command line: --restart continues a run and --overwrite replaces it (expected one of them)");
+  }
+  if (!cl.restart_dir.empty() && !cl.output_dir.empty() && cl.output_dir != cl.restart_dir) {
+    throw InputError("command line: --restart " + cl.restart_dir + " writes into " + cl.restart_dir +
+                     " (expected no --output, or the same directory)");
+  }
   return cl;
 }
 

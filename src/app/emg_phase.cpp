@@ -5,12 +5,13 @@
 namespace muscle_emg {
 
 EmgPhase::EmgPhase(const MuscleMesh& mesh, const VolumeParameters& volume,
-                   const ElectrodeParameters& electrode_parameters, const std::string& dir)
+                   const ElectrodeParameters& electrode_parameters, const std::string& dir,
+                   long resume_samples)
     : flow(mesh),
       potential(mesh, volume, flow.directions()),
       to_volume(mesh),
       electrodes(mesh, electrode_parameters),
-      emg(dir + "/emg.h5", electrodes, mesh.comm()) {
+      emg(dir + "/emg.h5", electrodes, mesh.comm(), resume_samples) {
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh.volume_dm(), volume_vm.out()));
 }
 

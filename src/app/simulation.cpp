@@ -1,15 +1,20 @@
 #include "muscle_emg/app/simulation.hpp"
 
 #include <petscsys.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <set>
 
 #include "muscle_emg/app/emg_phase.hpp"
 #include "muscle_emg/app/job_estimate.hpp"
 #include "muscle_emg/app/scenario_keys.hpp"
+#include "muscle_emg/io/checkpoint.hpp"
 #include "muscle_emg/io/emg_file.hpp"
 #include "muscle_emg/io/grid_series.hpp"
 #include "muscle_emg/io/motor_unit_record.hpp"
@@ -30,6 +35,13 @@ void RunParameters::declare(ParameterRegistry& r) {
   r.boolean("output.fibers", true, "Write fibers.h5/.xdmf (node fields on every fiber).");
   r.boolean("output.volume", true, "Write volume.h5/.xdmf (node fields on the 3D mesh).");
   r.boolean("output.gates", false, "Write the gating states m, h, n into fibers.h5 beside Vm.");
+  r.real("checkpoint.interval", Dimension::time, 0.0, Range::non_negative(),
+         "Simulated time between checkpoints (DIR/checkpoint.h5, each replacing the last); 0: only when a "
+         "signal (SIGTERM, SIGUSR1, SIGINT) stops the run.");
+  r.real("checkpoint.wall_interval", Dimension::time, 0.0, Range::non_negative(),
+         "Wall-clock time between checkpoints, e.g. 1800 s; 0: none.");
+  r.real("progress.interval", Dimension::time, 10000.0, Range::positive(),
+         "Wall-clock time between progress lines (simulated time, percent, wall time, ETA, phase shares).");
 }
 
 RunParameters RunParameters::from(const ScenarioView& s) {
@@ -40,6 +52,9 @@ RunParameters RunParameters::from(const ScenarioView& s) {
   p.write_fibers = s.boolean("output.fibers");
   p.write_volume = s.boolean("output.volume");
   p.write_gates = s.boolean("output.gates");
+  p.checkpoint_interval = s.real("checkpoint.interval");
+  p.checkpoint_wall_interval = s.real("checkpoint.wall_interval");
+  p.progress_interval = s.real("progress.interval");
   if (p.directory.empty()) s.fail("output.directory", "empty directory name", "a path");
   return p;
 }
@@ -54,6 +69,89 @@ FiberModelParameters FiberModelParameters::from(const ScenarioView& s, const Mes
   return p;
 }
 
+nlohmann::json LoopState::to_json() const {
+  return {{"step", step},
+          {"steps", steps},
+          {"next_output", next_output},
+          {"next_solve", next_solve},
+          {"outputs_written", outputs_written},
+          {"solved_since_write", solved_since_write},
+          {"next_checkpoint", next_checkpoint}};
+}
+
+LoopState LoopState::from_json(const nlohmann::json& j) {
+  LoopState l;
+  l.step = j.at("step").get<long>();
+  l.steps = j.at("steps").get<long>();
+  l.next_output = j.at("next_output").get<long>();
+  l.next_solve = j.at("next_solve").get<long>();
+  l.outputs_written = j.at("outputs_written").get<long>();
+  l.solved_since_write = j.at("solved_since_write").get<bool>();
+  l.next_checkpoint = j.at("next_checkpoint").get<long>();
+  return l;
+}
+
+namespace {
+
+// The signal that asked the run to stop (SIGTERM from scancel or a time limit, SIGUSR1 from
+// SLURM's --signal, SIGINT from Ctrl-C), 0 while none.
+volatile std::sig_atomic_t stop_request = 0;
+extern "C" void request_stop(int signal) { stop_request = signal; }
+
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = request_stop;
+  sigemptyset(&action.sa_mask);
+  for (const int signal : {SIGTERM, SIGUSR1, SIGINT}) sigaction(signal, &action, nullptr);
+}
+
+std::string signal_name(int signal) {
+  switch (signal) {
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGUSR1:
+      return "SIGUSR1";
+    case SIGINT:
+      return "SIGINT";
+    default:
+      return "signal " + std::to_string(signal);
+  }
+}
+
+// Keys a restart may change: they decide what is written and when, not what is computed.
+bool output_only_key(const std::string& key) {
+  for (const char* prefix : {"output.", "checkpoint.", "progress.", "simulation.end_time"})
+    if (key.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+// The scenario's keys as "a.b.c" -> value (lists and records whole).
+void flatten(const nlohmann::json& j, const std::string& prefix, std::map<std::string, nlohmann::json>& out) {
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) flatten(v, prefix.empty() ? k : prefix + "." + k, out);
+  } else {
+    out[prefix] = j;
+  }
+}
+
+// Files a run (and its scripts) writes into its output directory: --overwrite removes these, and
+// their presence marks an earlier run.
+bool run_file(const std::filesystem::path& p) {
+  static const std::set<std::string> names{"run.log", "summary.json", "firings.csv", Checkpoint::file_name};
+  static const std::set<std::string> extensions{".h5", ".xdmf", ".tmp", ".png", ".mat", ".pvsm", ".csv"};
+  return names.count(p.filename().string()) > 0 || extensions.count(p.extension().string()) > 0;
+}
+
+std::string duration_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const auto s = static_cast<long>(std::lround(seconds));
+  if (s < 60) return fmt::format("{}s", s);
+  if (s < 3600) return fmt::format("{}m{:02d}s", s / 60, s % 60);
+  return fmt::format("{}h{:02d}m", s / 3600, (s % 3600) / 60);
+}
+
+}  // namespace
+
 Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
     : comm_(comm),
       scenario_(Scenario::from_file(command_line.scenario_file, command_line.overrides, scenario_registry())),
@@ -66,6 +164,10 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
   MPI_Comm_size(comm, &ranks_);
   MPI_Comm_rank(comm, &rank_);
   if (!command_line.output_dir.empty()) run_parameters_.directory = command_line.output_dir;
+  if (!command_line.restart_dir.empty()) run_parameters_.directory = command_line.restart_dir;
+  restart_dir_ = command_line.restart_dir;
+  overwrite_ = command_line.overwrite;
+  if (!command_line.dry_run) check_output_directory(command_line);
   int planned_ranks = ranks_;
   int per_node = mesh_parameters_.ranks_per_node;
   if (command_line.dry_run_ranks > 0) {
@@ -89,20 +191,104 @@ void Simulation::report_dry_run(std::ostream& out) const {
   if (rank == 0) report_job_estimate(out, scenario_, mesh_parameters_, decomposition_);
 }
 
-void Simulation::run() {
-  open_output();
-  build_mesh();
-  build_motor_units();
-  build_fibers();
-  build_emg();
-  open_series();
+void Simulation::check_output_directory(const CommandLine& command_line) {
+  namespace fs = std::filesystem;
+  const std::string& dir = run_parameters_.directory;
+  auto fail = [&](const std::string& what, const std::string& expected) {
+    if (!command_line.restart_dir.empty())
+      throw InputError("--restart " + dir + ": " + what + " (expected " + expected + ")");
+    if (!command_line.output_dir.empty())
+      throw InputError("--output " + dir + ": " + what + " (expected " + expected + ")");
+    scenario_.fail("output.directory", dir + ": " + what, expected);
+  };
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    fail("is not a directory", "a directory or a new path");
+  if (!restart_dir_.empty()) {
+    checkpoint_ = Checkpoint::read_record(dir, comm_);
+    check_checkpoint_scenario();
+    return;
+  }
+  if (overwrite_ || !fs::is_directory(dir, ec)) return;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string n = entry.path().filename().string();
+    if (n == "run.log" || n == "summary.json" || n == Checkpoint::file_name || n == "fibers.h5" ||
+        n == "emg.h5") {
+      fail("holds an earlier run (" + n + ")",
+           "a new directory; or --overwrite to replace that run, or --restart " + dir + " to continue it");
+    }
+  }
+}
+
+void Simulation::check_checkpoint_scenario() const {
+  std::map<std::string, nlohmann::json> saved, now;
+  flatten(checkpoint_.at("scenario"), "", saved);
+  flatten(scenario_.resolved(), "", now);
+  for (const auto& [key, value] : now) {
+    if (output_only_key(key)) continue;
+    const auto it = saved.find(key);
+    if (it == saved.end() || it->second != value) {
+      scenario_.fail(key,
+                     "differs from the checkpoint in " + restart_dir_ + " (" +
+                         (it == saved.end() ? std::string("not set there") : it->second.dump()) + " there, " +
+                         value.dump() + " here)",
+                     "the value the run started with: only output.*, checkpoint.*, progress.* and "
+                     "simulation.end_time may change on a restart");
+    }
+  }
+  for (const auto& [key, value] : saved) {
+    if (!output_only_key(key) && now.find(key) == now.end()) {
+      throw InputError(scenario_.file() + ": " + key + ": set to " + value.dump() + " in the checkpoint in " +
+                       restart_dir_ + " but not here (expected the scenario the run started with)");
+    }
+  }
+  const double t = checkpoint_.at("time").get<double>();
+  if (run_parameters_.end_time <= t + 1e-12) {
+    scenario_.fail("simulation.end_time", fmt::format("the checkpoint is at t = {:g} ms already", t),
+                   "an end time after the checkpoint's");
+  }
+}
+
+int Simulation::run() {
   try {
+    open_output();
+    build_mesh();
+    build_motor_units();
+    build_fibers();
+    build_emg();
+    open_series();
+    if (!restart_dir_.empty()) restore_checkpoint();
     time_loop();
-  } catch (const RuntimeError&) {
-    probes_->write(run_parameters_.directory, comm_);  // the traces up to a blow-up are what its user needs
+  } catch (const CollectiveError& e) {
+    // Every rank met it at the same point (e.g. a blow-up): keep what was computed up to it.
+    flush_outputs();
+    write_summary("failed");
     throw;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // One rank's failure (I/O, a solver, memory) while others may wait in a collective call:
+    // the parallel files cannot be closed in step, so report it and take the whole job down.
+    // Ranks other than 0 wait a moment, so that a failure every rank meets is told once.
+    if (rank_ != 0) usleep(500000);
+    std::cerr << fmt::format(
+                     "error: [rank {}] {} (runtime failure: the job stops; output flushed before it is "
+                     "intact)\n",
+                     rank_, e.what())
+              << std::flush;
+    MPI_Abort(comm_, 1);
+  }
+  if (stop_signal_ != 0) {
+    write_checkpoint();
+    write_summary("interrupted");
+    log_->info(
+        fmt::format("interrupted by {} at t = {:g} ms: checkpoint written; resume with: muscle-emg {} "
+                    "--restart {}",
+                    signal_name(stop_signal_), fibers_->time(), scenario_.file(), run_parameters_.directory));
+    return interrupted_status;
   }
   finish();
+  return 0;
 }
 
 void Simulation::open_output() {
@@ -110,10 +296,23 @@ void Simulation::open_output() {
   log_ = std::make_unique<RunLog>(comm_);
   auto scope = timer_->scope("init");
   const std::string& dir = run_parameters_.directory;
-  if (rank_ == 0) std::filesystem::create_directories(dir);
+  if (rank_ == 0) {
+    std::filesystem::create_directories(dir);
+    if (overwrite_) {
+      for (const auto& entry : std::filesystem::directory_iterator(dir))
+        if (entry.is_regular_file() && run_file(entry.path())) std::filesystem::remove(entry.path());
+    }
+  }
   MPI_Barrier(comm_);
-  log_->open(dir + "/run.log");
-  log_->info(fmt::format("muscle-emg {}: {} on {} ranks", MUSCLE_EMG_VERSION, scenario_.file(), ranks_));
+  const bool resuming = !restart_dir_.empty();
+  log_->open(dir + "/run.log", resuming);
+  if (resuming) {
+    log_->info(fmt::format("muscle-emg {}: {} on {} ranks, restarted from the checkpoint at t = {:g} ms",
+                           MUSCLE_EMG_VERSION, scenario_.file(), ranks_,
+                           checkpoint_.at("time").get<double>()));
+  } else {
+    log_->info(fmt::format("muscle-emg {}: {} on {} ranks", MUSCLE_EMG_VERSION, scenario_.file(), ranks_));
+  }
 }
 
 void Simulation::build_mesh() {
@@ -131,6 +330,7 @@ void Simulation::build_motor_units() {
   }
   auto scope = timer_->scope("output");
   const std::string& dir = run_parameters_.directory;
+  if (!restart_dir_.empty()) return;  // the ground truth of the run is there already (the same)
   write_motor_units_h5(dir + "/motor_units.h5", *motor_units_, mesh_->geometry(), comm_);
   write_firings_csv(dir + "/firings.csv", motor_units_->firing_times(), comm_);
   log_->info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv",
@@ -147,13 +347,16 @@ void Simulation::build_fibers() {
                                                 fiber_parameters_.diffusion, fiber_parameters_.splitting,
                                                 *stimulation_, timer_.get());
   if (motor_units_) motor_stimulation_ = std::make_unique<MotorUnitStimulation>(*motor_units_, *stimulation_);
-  probes_ = std::make_unique<FiberProbes>(fiber_parameters_.probes, mesh_->fiber_dm());
+  const long probe_samples = restart_dir_.empty() ? -1 : checkpoint_.at("outputs").at("probes").get<long>();
+  probes_ = std::make_unique<FiberProbes>(fiber_parameters_.probes, mesh_->fiber_dm(),
+                                          run_parameters_.directory, comm_, probe_samples);
 }
 
 void Simulation::build_emg() {
   auto scope = timer_->scope("3D");
+  const long emg_samples = restart_dir_.empty() ? -1 : checkpoint_.at("outputs").at("emg").get<long>();
   emg_ = std::make_unique<EmgPhase>(*mesh_, volume_parameters_, electrode_parameters_,
-                                    run_parameters_.directory);
+                                    run_parameters_.directory, emg_samples);
   log_->info(fmt::format("3D: potential flow in {} CG iterations; {} electrodes, a phi_e solve every {} ms",
                          emg_->flow.iterations(), emg_->electrodes.size(), volume_parameters_.dt));
 }
@@ -161,13 +364,21 @@ void Simulation::build_emg() {
 void Simulation::open_series() {
   auto scope = timer_->scope("output");
   const std::string& dir = run_parameters_.directory;
+  // A restart continues the series the checkpoint names (a series switched on only now starts
+  // anew; one switched off is left as it is).
+  auto resume_steps = [&](const char* name) {
+    if (restart_dir_.empty()) return -1L;
+    const nlohmann::json& outputs = checkpoint_.at("outputs");
+    return outputs.contains(name) ? outputs.at(name).get<long>() : -1L;
+  };
   if (run_parameters_.write_fibers) {
     fibers_out_ = std::make_unique<GridSeries>(dir, "fibers", mesh_->fiber_dm(), GridSeries::Topology::fibers,
-                                               mesh_->comm());
+                                               mesh_->comm(), resume_steps("fibers"));
   }
   if (run_parameters_.write_volume) {
-    volume_out_ = std::make_unique<GridSeries>(dir, "volume", mesh_->volume_dm(),
-                                               GridSeries::Topology::hexahedra, mesh_->comm());
+    volume_out_ =
+        std::make_unique<GridSeries>(dir, "volume", mesh_->volume_dm(), GridSeries::Topology::hexahedra,
+                                     mesh_->comm(), resume_steps("volume"));
     std::vector<double> tissue;
     const GridBox& e = volume_out_->element_box();
     for (PetscInt k = 0; k < e.nz; ++k)
@@ -208,57 +419,170 @@ void Simulation::write_output(double t) {
     volume_out_->write_step(t, {{"Vm", emg_->volume_vm, 1}, {"phi_e", emg_->potential.phi_e(), 1}});
     loop_.solved_since_write = false;
   }
-  if (++loop_.outputs_written % 10 == 0) emg_->emg.flush();  // as GridSeries: an MPI file sync is dear
+  if (++loop_.outputs_written % 10 == 0) {  // as GridSeries: an MPI file sync is dear
+    emg_->emg.flush();
+    probes_->flush();
+  }
+}
+
+// The distributed states a checkpoint holds, by name.
+static std::vector<std::pair<std::string, Vec>> saved_states(const OperatorSplitting& fibers,
+                                                             const EmgPhase& emg) {
+  return {{"fiber_Vm", fibers.state(0)}, {"fiber_m", fibers.state(1)},     {"fiber_h", fibers.state(2)},
+          {"fiber_n", fibers.state(3)},  {"phi_e", emg.potential.phi_e()}, {"volume_vm", emg.volume_vm}};
+}
+
+void Simulation::flush_outputs() {
+  auto scope = timer_->scope("output");
+  if (fibers_out_) fibers_out_->publish();
+  if (volume_out_) volume_out_->publish();
+  if (emg_) emg_->emg.flush();
+  if (probes_) probes_->flush();
+}
+
+void Simulation::write_checkpoint() {
+  flush_outputs();  // the counts below are what is on disk
+  auto scope = timer_->scope("output");
+  nlohmann::json outputs = {{"emg", emg_->emg.samples()}, {"probes", probes_->flushed_samples()}};
+  if (fibers_out_) outputs["fibers"] = fibers_out_->steps();
+  if (volume_out_) outputs["volume"] = volume_out_->steps();
+  const nlohmann::json record = {
+      {"format", 1},
+      {"version", MUSCLE_EMG_VERSION},
+      {"ranks", ranks_},
+      {"scenario", scenario_.resolved()},
+      {"time", fibers_->time()},
+      {"loop", loop_.to_json()},
+      {"motor_scheduled_until", motor_stimulation_ ? motor_stimulation_->scheduled_until() : 0.0},
+      {"outputs", outputs}};
+  Checkpoint::write(run_parameters_.directory, record, saved_states(*fibers_, *emg_), comm_);
+  last_checkpoint_wall_ = MPI_Wtime();
+  log_->info(fmt::format("checkpoint at t = {:g} ms in {}/{}", fibers_->time(), run_parameters_.directory,
+                         Checkpoint::file_name));
+}
+
+void Simulation::restore_checkpoint() {
+  auto scope = timer_->scope("init");
+  Checkpoint::read_vecs(run_parameters_.directory, saved_states(*fibers_, *emg_), comm_);
+  loop_ = LoopState::from_json(checkpoint_.at("loop"));
+  fibers_->resume_at(loop_.step);
+  if (motor_stimulation_) {
+    // Firings are drawn at start-up from counters, the same in every run: hand over again those
+    // that may still act (started within one stimulus of now) up to where the run had got.
+    const double t = fibers_->time();
+    motor_stimulation_->resume(t - motor_stimulation_->longest_stimulus(),
+                               checkpoint_.at("motor_scheduled_until").get<double>());
+  }
 }
 
 // The time loop, one splitting step at a time: stimulate, react (0D), diffuse (1D); solve
-// phi_e (3D) and sample the electrodes every volume.dt; write every output interval. Output
-// times, 3D solve times and the end fall on the nearest splitting step (the end on the next
-// one), each written with its true time.
+// phi_e (3D) and sample the electrodes every volume.dt; write every output interval; checkpoint
+// every checkpoint.interval. Output times, 3D solve times, checkpoints and the end fall on the
+// nearest splitting step (the end on the next one), each written with its true time. Every few
+// steps the ranks agree on what the wall clock and signals ask for: a progress line, a
+// checkpoint, or a stop (checkpoint, then return).
 void Simulation::time_loop() {
   const SplittingParameters& splitting = fiber_parameters_.splitting;
   const double dt = splitting.dt_splitting;
   loop_.steps = static_cast<long>(std::ceil(run_parameters_.end_time / dt - 1e-9));
-  auto output_step = [&](long k) {
-    return std::llround(static_cast<double>(k) * run_parameters_.output_interval / dt);
+  auto on_step = [&](double interval, long k) {
+    return std::llround(static_cast<double>(k) * interval / dt);
   };
-  auto solve_step = [&](long k) { return std::llround(static_cast<double>(k) * volume_parameters_.dt / dt); };
+  const double checkpoint_interval = run_parameters_.checkpoint_interval;
   log_->info(fmt::format("fibers: {} splitting, dt_0D {:g} us, dt_1D {:g} us, dt {:g} us, {} steps",
                          splitting.scheme == SplittingParameters::Scheme::strang ? "Strang" : "Godunov",
                          1e3 * splitting.dt_0d, 1e3 * splitting.dt_1d, 1e3 * dt, loop_.steps));
-  probes_->record(0.0, fibers_->vm());
-  solve_phi_e(0.0);
-  write_output(0.0);
+  install_stop_handlers();
+  start_wall_ = last_progress_wall_ = last_checkpoint_wall_ = MPI_Wtime();
+  start_time_ = fibers_->time();
+  const long first_step = loop_.step;
+  if (loop_.step == 0) {
+    probes_->record(0.0, fibers_->vm());
+    solve_phi_e(0.0);
+    write_output(0.0);
+  }
+  report_progress(false);
+  // Steps between the ranks' agreements: about 0.1 s of wall time (rank 0 measures, all follow).
+  long agree_every = 1, since_agreement = 0;
   while (loop_.step < loop_.steps) {
     stimulate(fibers_->time() + dt);  // motor-unit firings of the coming step
     fibers_->step();                  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
     const long n = ++loop_.step;
     probes_->record(fibers_->time(), fibers_->vm());
-    if (n >= solve_step(loop_.next_solve)) {
+    if (n >= on_step(volume_parameters_.dt, loop_.next_solve)) {
       solve_phi_e(fibers_->time());
-      while (solve_step(loop_.next_solve) <= n) ++loop_.next_solve;
+      while (on_step(volume_parameters_.dt, loop_.next_solve) <= n) ++loop_.next_solve;
     }
-    if (n >= output_step(loop_.next_output) || n == loop_.steps) {
+    if (n >= on_step(run_parameters_.output_interval, loop_.next_output) || n == loop_.steps) {
       write_output(fibers_->time());
-      if (loop_.next_output % 10 == 0) log_->info(fmt::format("t = {:g} ms", fibers_->time()));
-      while (output_step(loop_.next_output) <= n) ++loop_.next_output;
+      while (on_step(run_parameters_.output_interval, loop_.next_output) <= n) ++loop_.next_output;
+    }
+    bool checkpoint_now = false;
+    if (checkpoint_interval > 0 && n >= on_step(checkpoint_interval, loop_.next_checkpoint)) {
+      while (on_step(checkpoint_interval, loop_.next_checkpoint) <= n) ++loop_.next_checkpoint;
+      checkpoint_now = n < loop_.steps;  // the end writes everything anyway
+    }
+    if (++since_agreement >= agree_every || n == loop_.steps) {
+      since_agreement = 0;
+      const double now = MPI_Wtime();
+      // [0] a stop signal on any rank, [1] a progress line due, [2] a wall-clock checkpoint due,
+      // [3] the steps until the next agreement (rank 0's clock decides the last three).
+      long want[4] = {static_cast<long>(stop_request), 0, 0, 0};
+      if (rank_ == 0) {
+        want[1] = (now - last_progress_wall_) * 1e3 >= run_parameters_.progress_interval;
+        want[2] = run_parameters_.checkpoint_wall_interval > 0 &&
+                  (now - last_checkpoint_wall_) * 1e3 >= run_parameters_.checkpoint_wall_interval;
+        const double step_wall = (now - start_wall_) / static_cast<double>(std::max(1L, n - first_step));
+        want[3] = std::clamp<long>(std::lround(0.1 / std::max(step_wall, 1e-9)), 1, 10000);
+      }
+      MPI_Allreduce(MPI_IN_PLACE, want, 4, MPI_LONG, MPI_MAX, comm_);
+      agree_every = want[3];
+      if (want[1] && n < loop_.steps) report_progress(false);
+      if (want[0] && n < loop_.steps) {
+        stop_signal_ = static_cast<int>(want[0]);
+        fibers_->check_blowup();
+        return;  // run() writes the checkpoint
+      }
+      checkpoint_now = checkpoint_now || (want[2] && n < loop_.steps);
+    }
+    if (checkpoint_now) {
+      fibers_->check_blowup();  // never save a state that has blown up
+      write_checkpoint();
     }
   }
   fibers_->check_blowup();
+  report_progress(true);
 }
 
-void Simulation::finish() {
-  const std::string& dir = run_parameters_.directory;
-  {
-    auto scope = timer_->scope("output");
-    probes_->write(dir, comm_);
-    fibers_out_.reset();
-    volume_out_.reset();
-    emg_->emg.close();
+// One line: simulated time, percent, wall time, ETA, speed and the phase shares so far (rank 0's).
+void Simulation::report_progress(bool last) {
+  const double t = fibers_->time(),
+               end = static_cast<double>(loop_.steps) * fiber_parameters_.splitting.dt_splitting;
+  const double wall = MPI_Wtime() - start_wall_;
+  last_progress_wall_ = MPI_Wtime();
+  const double done = t - start_time_, rate = wall > 0 ? done / wall : 0.0;  // [ms per s]
+  const double eta = rate > 0 ? (end - t) / rate : std::numeric_limits<double>::quiet_NaN();
+  double total = 0;
+  for (const auto& [phase, seconds] : timer_->phases()) total += seconds;
+  std::string shares;
+  for (const char* phase : {"0D", "1D", "3D", "output"}) {
+    shares += fmt::format(" {} {:.0f}%", phase, total > 0 ? 100.0 * timer_->seconds(phase) / total : 0.0);
   }
+  log_->info(
+      fmt::format("{} t = {:g} / {:g} ms ({:.1f} %), wall {}, ETA {}, {:.3g} ms simulated per wall-minute;{}",
+                  last ? "done" : "progress", t, end, end > 0 ? 100.0 * t / end : 100.0, duration_text(wall),
+                  last ? "0s" : duration_text(eta), 60.0 * rate, shares));
+}
+
+void Simulation::write_summary(const std::string& state) {
+  const std::string& dir = run_parameters_.directory;
   const MeshSizes& m = mesh_->sizes();
   nlohmann::json summary;
   summary["version"] = MUSCLE_EMG_VERSION;
+  summary["state"] = state;
+  if (fibers_) summary["simulated_until"] = fibers_->time();
+  if (stop_signal_ != 0) summary["interrupted_by"] = signal_name(stop_signal_);
+  if (!restart_dir_.empty()) summary["restarted_from"] = checkpoint_.at("time");
   summary["scenario_file"] = scenario_.file();
   summary["scenario"] = scenario_.resolved();
   summary["ranks"] = ranks_;
@@ -270,31 +594,49 @@ void Simulation::finish() {
                      {"1D", m.fiber_grid_nodes()},
                      {"3D", m.volume_nodes()}};
   summary["phase_seconds"] = phase_summary(*timer_, comm_);
-  const ExtracellularPotential& potential = emg_->potential;
-  summary["solver_iterations"] = {
-      {"potential_flow", emg_->flow.iterations()},
-      {"phi_e",
-       {{"solves", potential.solves()},
-        {"total", potential.total_iterations()},
-        {"mean", potential.solves() ? static_cast<double>(potential.total_iterations()) /
-                                          static_cast<double>(potential.solves())
-                                    : 0.0}}}};
+  if (emg_) {
+    const ExtracellularPotential& potential = emg_->potential;
+    summary["solver_iterations"] = {
+        {"potential_flow", emg_->flow.iterations()},
+        {"phi_e",
+         {{"solves", potential.solves()},
+          {"total", potential.total_iterations()},
+          {"mean", potential.solves() ? static_cast<double>(potential.total_iterations()) /
+                                            static_cast<double>(potential.solves())
+                                      : 0.0}}}};
+  }
   summary["peak_memory_bytes"] = reduce_stats(peak_memory_bytes(), comm_);
-  const bool cg = fiber_parameters_.diffusion.solver == MonodomainParameters::Solver::petsc_cg;
-  summary["fiber"] = {{"solver", cg ? "petsc_cg" : "thomas"},
-                      {"splitting_steps", fibers_->steps()},
-                      {"iterations_last_1d_solve", fibers_->diffusion().last_iterations()},
-                      {"bytes_per_node", fibers_->bytes_per_node()}};
+  if (fibers_) {
+    const bool cg = fiber_parameters_.diffusion.solver == MonodomainParameters::Solver::petsc_cg;
+    summary["fiber"] = {{"solver", cg ? "petsc_cg" : "thomas"},
+                        {"splitting_steps", fibers_->steps()},
+                        {"iterations_last_1d_solve", fibers_->diffusion().last_iterations()},
+                        {"bytes_per_node", fibers_->bytes_per_node()}};
+  }
   write_json(dir + "/summary.json", summary, comm_);
   for (const auto& [phase, stats] : summary["phase_seconds"].items()) {
     log_->info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));
   }
-  log_->info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average", potential.solves(),
-                         summary["solver_iterations"]["phi_e"]["mean"].get<double>()));
+  if (summary.contains("solver_iterations")) {
+    log_->info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average",
+                           summary["solver_iterations"]["phi_e"]["solves"].get<long>(),
+                           summary["solver_iterations"]["phi_e"]["mean"].get<double>()));
+  }
+}
+
+void Simulation::finish() {
+  {
+    auto scope = timer_->scope("output");
+    probes_->flush();
+    fibers_out_.reset();
+    volume_out_.reset();
+    emg_->emg.close();
+  }
+  write_summary("completed");
   log_->info(
       fmt::format("output in {}: fibers.xdmf, volume.xdmf (ParaView: File > Open, pick the Xdmf3 reader), "
                   "emg.h5 (scripts/plot_emg.py draws it)",
-                  dir));
+                  run_parameters_.directory));
 }
 
 }  // namespace muscle_emg

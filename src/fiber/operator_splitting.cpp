@@ -212,7 +212,7 @@ void OperatorSplitting::throw_blowup(int owner) {
   PetscInt nodes_along = 0;
   MUSCLE_EMG_PETSC(DMDAGetInfo(dm_, nullptr, nullptr, nullptr, &nodes_along, nullptr, nullptr, nullptr,
                                nullptr, nullptr, nullptr, nullptr, nullptr, nullptr));
-  throw RuntimeError(fmt::format(
+  throw CollectiveError(fmt::format(
       "fiber blow-up at t = {:.6g} ms: Vm = {:g} mV (NaN or |Vm| > {:g} mV) at fiber (i, j) = ({:.0f}, "
       "{:.0f}), "
       "node k = {:.0f} of 0..{} (x, y, z = {:.4g}, {:.4g}, {:.4g} cm). Hint: the time steps are too large "

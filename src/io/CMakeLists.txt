@@ -1,5 +1,6 @@
 # Sources of the io layer: parallel HDF5, XDMF time series, the run log and summary.
 target_sources(muscle_emg_core PRIVATE
+  checkpoint.cpp
   emg_file.cpp
   fiber_probes.cpp
   grid_series.cpp

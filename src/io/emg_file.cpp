@@ -5,9 +5,17 @@
 
 namespace muscle_emg {
 
-EmgFile::EmgFile(const std::string& path, const Electrodes& electrodes, MPI_Comm comm)
-    : electrodes_(electrodes), file_(std::make_unique<Hdf5File>(path, Hdf5File::Mode::create, comm)) {
+EmgFile::EmgFile(const std::string& path, const Electrodes& electrodes, MPI_Comm comm, long resume_samples)
+    : electrodes_(electrodes),
+      file_(std::make_unique<Hdf5File>(path, resume_samples >= 0 ? Hdf5File::Mode::append : Hdf5File::Mode::create,
+                                       comm)) {
   Hdf5File& file = *file_;
+  if (resume_samples >= 0) {
+    file.truncate_rows(static_cast<std::size_t>(resume_samples));
+    samples_ = static_cast<std::size_t>(resume_samples);
+    file.flush();
+    return;
+  }
   const ElectrodeParameters& p = electrodes.parameters();
   const auto E = static_cast<std::int64_t>(electrodes.size());
   file.write_attribute("generator", std::string("muscle-emg ") + MUSCLE_EMG_VERSION);

@@ -23,72 +23,130 @@ std::vector<double> owned_values(Vec v) {
 }  // namespace
 
 GridSeries::GridSeries(const std::string& directory, const std::string& name, DM dm, Topology topology,
-                       MPI_Comm comm)
+                       MPI_Comm comm, long resume_steps)
     : directory_(directory), name_(name), dm_(dm), topology_(topology), comm_(comm) {
   PetscInt M = 0, N = 0, P = 0;
   MUSCLE_EMG_PETSC(DMDAGetInfo(dm, nullptr, &M, &N, &P, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
                                nullptr, nullptr, nullptr));
   nodes_ = {M, N, P};
   MUSCLE_EMG_PETSC(DMDAGetCorners(dm, &box_.xs, &box_.ys, &box_.zs, &box_.nx, &box_.ny, &box_.nz));
-  file_ = std::make_unique<Hdf5File>(directory + "/" + name + ".h5", Hdf5File::Mode::create, comm);
-  file_->write_attribute("generator", std::string("muscle-emg ") + MUSCLE_EMG_VERSION);
-
-  Vec coordinates = nullptr;
-  MUSCLE_EMG_PETSC(DMGetCoordinates(dm, &coordinates));
-  const std::vector<double> xyz = owned_values(coordinates);
-  file_->write_box("/mesh/coordinates", nodes_, box_, 3, xyz.data());
-
   // Elements owned by this rank: those whose lowest-index node it owns.
   auto clip = [](PetscInt start, PetscInt count, PetscInt last) {
     return std::max<PetscInt>(0, std::min(start + count, last) - start);
   };
-  std::vector<std::int64_t> connectivity;
   if (topology_ == Topology::fibers) {
     element_counts_ = {M, N, P - 1};
     element_box_ = {box_.xs, box_.ys, box_.zs, box_.nx, box_.ny, clip(box_.zs, box_.nz, P - 1)};
-    const GridBox& e = element_box_;
-    for (PetscInt k = e.zs; k < e.zs + e.nz; ++k)
-      for (PetscInt j = e.ys; j < e.ys + e.ny; ++j)
-        for (PetscInt i = e.xs; i < e.xs + e.nx; ++i) {
-          const std::int64_t n = i + M * (j + N * k);
-          connectivity.push_back(n);
-          connectivity.push_back(n + M * N);
-        }
-    file_->write_box("/mesh/topology", element_counts_, element_box_, 2, connectivity.data());
   } else {
     element_counts_ = {M - 1, N - 1, P - 1};
-    element_box_ = {box_.xs, box_.ys, box_.zs, clip(box_.xs, box_.nx, M - 1), clip(box_.ys, box_.ny, N - 1),
+    element_box_ = {box_.xs,
+                    box_.ys,
+                    box_.zs,
+                    clip(box_.xs, box_.nx, M - 1),
+                    clip(box_.ys, box_.ny, N - 1),
                     clip(box_.zs, box_.nz, P - 1)};
-    const GridBox& e = element_box_;
-    for (PetscInt k = e.zs; k < e.zs + e.nz; ++k)
-      for (PetscInt j = e.ys; j < e.ys + e.ny; ++j)
-        for (PetscInt i = e.xs; i < e.xs + e.nx; ++i) {
-          const std::int64_t n = i + M * (j + N * k);
-          const std::int64_t up = M * N;
-          for (const std::int64_t base : {n, n + up}) {
+  }
+  const std::string path = directory + "/" + name + ".h5";
+  if (resume_steps >= 0) {
+    file_ = std::make_unique<Hdf5File>(path, Hdf5File::Mode::append, comm);
+    resume(resume_steps);
+  } else {
+    file_ = std::make_unique<Hdf5File>(path, Hdf5File::Mode::create, comm);
+    write_mesh();
+  }
+}
+
+void GridSeries::write_mesh() {
+  file_->write_attribute("generator", std::string("muscle-emg ") + MUSCLE_EMG_VERSION);
+  Vec coordinates = nullptr;
+  MUSCLE_EMG_PETSC(DMGetCoordinates(dm_, &coordinates));
+  const std::vector<double> xyz = owned_values(coordinates);
+  file_->write_box("/mesh/coordinates", nodes_, box_, 3, xyz.data());
+  const std::int64_t M = nodes_[0], N = nodes_[1];
+  const GridBox& e = element_box_;
+  std::vector<std::int64_t> connectivity;
+  for (PetscInt k = e.zs; k < e.zs + e.nz; ++k)
+    for (PetscInt j = e.ys; j < e.ys + e.ny; ++j)
+      for (PetscInt i = e.xs; i < e.xs + e.nx; ++i) {
+        const std::int64_t n = i + M * (j + N * k);
+        if (topology_ == Topology::fibers) {
+          connectivity.insert(connectivity.end(), {n, n + M * N});
+        } else {
+          for (const std::int64_t base : {n, n + M * N}) {
             connectivity.insert(connectivity.end(), {base, base + 1, base + 1 + M, base + M});
           }
         }
-    file_->write_box("/mesh/topology", element_counts_, element_box_, 8, connectivity.data());
-  }
+      }
+  file_->write_box("/mesh/topology", element_counts_, element_box_, topology_ == Topology::fibers ? 2 : 8,
+                   connectivity.data());
   file_->flush();
+}
+
+namespace {
+
+// The datasets directly in `group` with their component counts (1 for [N], C for [N, C]).
+std::vector<std::pair<std::string, int>> datasets_in(hid_t file, const std::string& group) {
+  std::vector<std::pair<std::string, int>> found;
+  const hid_t g = H5Gopen2(file, group.c_str(), H5P_DEFAULT);
+  if (g < 0) return found;
+  hsize_t count = 0;
+  H5Gget_num_objs(g, &count);
+  for (hsize_t n = 0; n < count; ++n) {
+    char name[256] = {};
+    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, n, name, sizeof name, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(g, name, H5P_DEFAULT);
+    if (set < 0) continue;
+    const hid_t space = H5Dget_space(set);
+    hsize_t dims[2] = {0, 1};
+    const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+    found.emplace_back(name, rank == 2 ? static_cast<int>(dims[1]) : 1);
+    H5Sclose(space);
+    H5Dclose(set);
+  }
+  H5Gclose(g);
+  return found;
+}
+
+}  // namespace
+
+void GridSeries::resume(long steps) {
+  const auto keep = static_cast<std::size_t>(steps);
+  std::vector<double> times = file_->exists("/time") ? file_->read_all("/time") : std::vector<double>{};
+  MUSCLE_EMG_VERIFY(times.size() >= keep, name_ + ".h5 holds " + std::to_string(times.size()) +
+                                              " flushed steps, fewer than the checkpoint's " +
+                                              std::to_string(keep));
+  times.resize(keep);
+  times_ = times;
+  published_ = keep;
+  file_->truncate_rows(keep);
+  for (std::size_t s = keep; file_->exists("/steps/" + step_name(s)); ++s)
+    file_->remove("/steps/" + step_name(s));
+  for (const auto& field : datasets_in(file_->id(), "/mesh")) {
+    if (field.first != "coordinates" && field.first != "topology") cell_fields_.push_back(field);
+  }
+  if (keep > 0) step_fields_ = datasets_in(file_->id(), "/steps/" + step_name(0));
+  file_->flush();
+  write_xdmf();  // list the kept steps only: later ones were just dropped
 }
 
 GridSeries::~GridSeries() {
   try {
-    file_->write_replicated("/time", times_, {static_cast<std::int64_t>(times_.size())});
     publish();
   } catch (...) {
     // Destructors do not throw; the steps themselves are already on disk.
   }
 }
 
-void GridSeries::write_cell_field(const std::string& name, const std::vector<double>& values, int components) {
+void GridSeries::write_cell_field(const std::string& name, const std::vector<double>& values,
+                                  int components) {
+  for (const auto& field : cell_fields_)
+    if (field.first == name) return;  // a resumed series has it already
   MUSCLE_EMG_VERIFY(static_cast<PetscInt>(values.size()) == element_box_.count() * components,
                     "cell field " + name + " has the wrong local size");
   file_->write_box("/mesh/" + name, element_counts_, element_box_, components, values.data());
   cell_fields_.emplace_back(name, components);
   file_->flush();
+  xdmf_current_ = false;  // every step lists the cell fields: write the XDMF anew
 }
 
 void GridSeries::write_step(double time, const std::vector<Field>& fields) {
@@ -110,57 +168,89 @@ void GridSeries::write_step(double time, const std::vector<Field>& fields) {
 }
 
 void GridSeries::publish() {
+  if (published_ == times_.size() && listed_ == published_ && xdmf_current_) return;
+  for (std::size_t s = published_; s < times_.size(); ++s) file_->append_row("/time", {times_[s]}, {});
   file_->flush();
   published_ = times_.size();
   write_xdmf();
 }
 
-void GridSeries::write_xdmf() const {
-  int rank = 0;
-  MPI_Comm_rank(comm_, &rank);
-  if (rank != 0) return;
+std::string GridSeries::xdmf_step(std::size_t s) const {
   const std::int64_t n = nodes_[0] * nodes_[1] * nodes_[2];
   const std::int64_t e = element_counts_[0] * element_counts_[1] * element_counts_[2];
   const int per_element = topology_ == Topology::fibers ? 2 : 8;
   const std::string h5 = name_ + ".h5:";
   auto item = [](const std::string& dims, const std::string& type, const std::string& path) {
-    return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + type + "\" Precision=\"8\" Format=\"HDF\">" +
-           path + "</DataItem>";
+    return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + type +
+           "\" Precision=\"8\" Format=\"HDF\">" + path + "</DataItem>";
   };
   auto dims = [](std::int64_t count, int components) {
     return components == 1 ? std::to_string(count) : std::to_string(count) + " " + std::to_string(components);
   };
-  const std::string tmp = directory_ + "/" + name_ + ".xdmf.tmp";
-  {
-    std::ofstream x(tmp);
-    x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-      << "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n <Domain>\n"
-      << "  <Grid Name=\"" << name_ << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t s = 0; s < published_; ++s) {
-      x << "   <Grid Name=\"" << name_ << "_" << s << "\" GridType=\"Uniform\">\n"
-        << "    <Time Value=\"" << times_[s] << "\"/>\n";
-      if (topology_ == Topology::fibers) {
-        x << "    <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << e << "\">";
-      } else {
-        x << "    <Topology TopologyType=\"Hexahedron\" NumberOfElements=\"" << e << "\">";
-      }
-      x << item(dims(e, per_element), "Int", h5 + "/mesh/topology") << "</Topology>\n"
-        << "    <Geometry GeometryType=\"XYZ\">" << item(dims(n, 3), "Float", h5 + "/mesh/coordinates")
-        << "</Geometry>\n";
-      for (const auto& [field, c] : cell_fields_) {
-        x << "    <Attribute Name=\"" << field << "\" AttributeType=\"" << (c == 1 ? "Scalar" : "Vector")
-          << "\" Center=\"Cell\">" << item(dims(e, c), "Float", h5 + "/mesh/" + field) << "</Attribute>\n";
-      }
-      for (const auto& [field, c] : step_fields_) {
-        x << "    <Attribute Name=\"" << field << "\" AttributeType=\"" << (c == 1 ? "Scalar" : "Vector")
-          << "\" Center=\"Node\">" << item(dims(n, c), "Float", h5 + "/steps/" + step_name(s) + "/" + field)
-          << "</Attribute>\n";
-      }
-      x << "   </Grid>\n";
-    }
-    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  std::string x = fmt::format("   <Grid Name=\"{}_{}\" GridType=\"Uniform\">\n    <Time Value=\"{}\"/>\n",
+                              name_, s, times_[s]);
+  if (topology_ == Topology::fibers) {
+    x += fmt::format("    <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"{}\">",
+                     e);
+  } else {
+    x += fmt::format("    <Topology TopologyType=\"Hexahedron\" NumberOfElements=\"{}\">", e);
   }
-  std::rename(tmp.c_str(), (directory_ + "/" + name_ + ".xdmf").c_str());
+  x += item(dims(e, per_element), "Int", h5 + "/mesh/topology") + "</Topology>\n" +
+       "    <Geometry GeometryType=\"XYZ\">" + item(dims(n, 3), "Float", h5 + "/mesh/coordinates") +
+       "</Geometry>\n";
+  for (const auto& [field, c] : cell_fields_) {
+    x += "    <Attribute Name=\"" + field + "\" AttributeType=\"" + (c == 1 ? "Scalar" : "Vector") +
+         "\" Center=\"Cell\">" + item(dims(e, c), "Float", h5 + "/mesh/" + field) + "</Attribute>\n";
+  }
+  for (const auto& [field, c] : step_fields_) {
+    x += "    <Attribute Name=\"" + field + "\" AttributeType=\"" + (c == 1 ? "Scalar" : "Vector") +
+         "\" Center=\"Node\">" + item(dims(n, c), "Float", h5 + "/steps/" + step_name(s) + "/" + field) +
+         "</Attribute>\n";
+  }
+  return x + "   </Grid>\n";
+}
+
+void GridSeries::write_xdmf() {
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  const bool anew = !xdmf_current_;
+  listed_ = published_;
+  xdmf_current_ = true;
+  if (rank != 0) return;
+  static const std::string tail = "  </Grid>\n </Domain>\n</Xdmf>\n";
+  const std::string path = directory_ + "/" + name_ + ".xdmf";
+  if (anew) {
+    // A new file, written whole to a temporary name and renamed over the old one.
+    std::string text =
+        "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+        "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n <Domain>\n"
+        "  <Grid Name=\"" +
+        name_ + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t s = 0; s < published_; ++s) text += xdmf_step(s);
+    const std::string tmp = path + ".tmp";
+    {
+      std::ofstream x(tmp, std::ios::binary);
+      x << text << tail;
+      if (!x) throw RuntimeError("cannot write " + tmp);
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw RuntimeError("cannot rename " + tmp + " to " + path);
+    xdmf_tail_ = static_cast<long>(text.size());
+  } else if (xdmf_listed_ < published_) {
+    // The new steps and the closing tags over the old closing tags, in one write: the file
+    // never lists a step whose data is not flushed, and it only grows.
+    std::string text;
+    for (std::size_t s = xdmf_listed_; s < published_; ++s) text += xdmf_step(s);
+    const std::string chunk = text + tail;
+    std::FILE* f = std::fopen(path.c_str(), "r+b");
+    if (f == nullptr) throw RuntimeError("cannot reopen " + path);
+    const bool ok = std::fseek(f, xdmf_tail_, SEEK_SET) == 0 &&
+                    std::fwrite(chunk.data(), 1, chunk.size(), f) == chunk.size() && std::fflush(f) == 0;
+    std::fclose(f);
+    if (!ok) throw RuntimeError("cannot write " + path);
+    xdmf_tail_ += static_cast<long>(text.size());
+  }
+  xdmf_listed_ = published_;
 }
 
 }  // namespace muscle_emg

@@ -26,10 +26,11 @@ Hdf5File::Hdf5File(const std::string& path, Mode mode, MPI_Comm comm) : comm_(co
   if (mode == Mode::create) {
     file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
   } else {
-    file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
+    file_ = H5Fopen(path.c_str(), mode == Mode::append ? H5F_ACC_RDWR : H5F_ACC_RDONLY, access);
   }
   H5Pclose(access);
-  if (file_ < 0) throw RuntimeError("HDF5: cannot " + std::string(mode == Mode::create ? "create " : "open ") + path);
+  if (file_ < 0)
+    throw RuntimeError("HDF5: cannot " + std::string(mode == Mode::create ? "create " : "open ") + path);
   transfer_ = checked(H5Pcreate(H5P_DATASET_XFER), "transfer list");
   check(H5Pset_dxpl_mpio(transfer_, H5FD_MPIO_COLLECTIVE), "collective transfer");
 }
@@ -44,7 +45,8 @@ void Hdf5File::flush() { check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush"); }
 hid_t Hdf5File::create_dataset(const std::string& path, hid_t type, const std::vector<hsize_t>& dims) {
   const hid_t links = checked(H5Pcreate(H5P_LINK_CREATE), "link list");
   H5Pset_create_intermediate_group(links, 1);
-  const hid_t space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace");
+  const hid_t space =
+      checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace");
   const hid_t set = H5Dcreate2(file_, path.c_str(), type, space, links, H5P_DEFAULT, H5P_DEFAULT);
   H5Sclose(space);
   H5Pclose(links);
@@ -55,7 +57,8 @@ void Hdf5File::append_row(const std::string& path, const std::vector<double>& ro
                           const std::vector<std::int64_t>& row_shape) {
   hsize_t row_size = 1;
   for (const std::int64_t n : row_shape) row_size *= static_cast<hsize_t>(n);
-  MUSCLE_EMG_VERIFY(row_size > 0 && row.size() == row_size, "append_row: " + path + " has the wrong row size");
+  MUSCLE_EMG_VERIFY(row_size > 0 && row.size() == row_size,
+                    "append_row: " + path + " has the wrong row size");
   std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(1, 8192 / row_size)};
   for (const std::int64_t n : row_shape) {
     dims.push_back(static_cast<hsize_t>(n));
@@ -70,8 +73,8 @@ void Hdf5File::append_row(const std::string& path, const std::vector<double>& ro
     H5Pset_create_intermediate_group(links, 1);
     const hid_t layout = checked(H5Pcreate(H5P_DATASET_CREATE), "dataset creation list");
     check(H5Pset_chunk(layout, static_cast<int>(chunk.size()), chunk.data()), "chunk " + path);
-    const hid_t space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
-                                "dataspace");
+    const hid_t space =
+        checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()), "dataspace");
     set = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, links, layout, H5P_DEFAULT);
     H5Sclose(space);
     H5Pclose(layout);
@@ -137,13 +140,13 @@ void Hdf5File::write_box_typed(const std::string& path, const std::array<std::in
   H5Dclose(set);
 }
 
-void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global, const GridBox& box,
-                         int components, const double* data) {
+void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global,
+                         const GridBox& box, int components, const double* data) {
   write_box_typed(path, global, box, components, H5T_NATIVE_DOUBLE, data);
 }
 
-void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global, const GridBox& box,
-                         int components, const std::int64_t* data) {
+void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global,
+                         const GridBox& box, int components, const std::int64_t* data) {
   write_box_typed(path, global, box, components, H5T_NATIVE_INT64, data);
 }
 
@@ -211,6 +214,77 @@ void Hdf5File::write_attribute(const std::string& name, const std::string& value
   H5Aclose(attribute);
   H5Sclose(space);
   H5Tclose(type);
+}
+
+bool Hdf5File::exists(const std::string& path) const {
+  // Each component must exist for H5Lexists on the full path to be defined.
+  std::size_t from = 1;
+  while (true) {
+    const std::size_t slash = path.find('/', from);
+    const std::string part = path.substr(0, slash);
+    if (H5Lexists(file_, part.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (slash == std::string::npos) return true;
+    from = slash + 1;
+  }
+}
+
+void Hdf5File::remove(const std::string& path) {
+  if (exists(path)) check(H5Ldelete(file_, path.c_str(), H5P_DEFAULT), "remove " + path);
+}
+
+std::vector<double> Hdf5File::read_all(const std::string& path) const {
+  const hid_t set = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
+  const hid_t space = H5Dget_space(set);
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  H5Sclose(space);
+  std::vector<double> values(static_cast<std::size_t>(std::max<hssize_t>(n, 0)));
+  const herr_t status =
+      values.empty() ? 0 : H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, transfer_, values.data());
+  H5Dclose(set);
+  check(status, "read " + path);
+  return values;
+}
+
+namespace {
+
+struct TruncateVisit {
+  hsize_t rows;
+  std::vector<std::string> paths;
+};
+
+herr_t collect_extendible(hid_t object, const char* name, const H5O_info_t* info, void* data) {
+  if (info->type != H5O_TYPE_DATASET) return 0;
+  const hid_t set = H5Dopen2(object, name, H5P_DEFAULT);
+  if (set < 0) return 0;
+  const hid_t space = H5Dget_space(set);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank > 0) {
+    std::vector<hsize_t> dims(static_cast<std::size_t>(rank)), max_dims(static_cast<std::size_t>(rank));
+    H5Sget_simple_extent_dims(space, dims.data(), max_dims.data());
+    auto* visit = static_cast<TruncateVisit*>(data);
+    if (max_dims[0] == H5S_UNLIMITED && dims[0] > visit->rows) visit->paths.emplace_back(name);
+  }
+  H5Sclose(space);
+  H5Dclose(set);
+  return 0;
+}
+
+}  // namespace
+
+void Hdf5File::truncate_rows(std::size_t rows) {
+  TruncateVisit visit{static_cast<hsize_t>(rows), {}};
+  check(H5Ovisit(file_, H5_INDEX_NAME, H5_ITER_NATIVE, collect_extendible, &visit), "visit datasets");
+  for (const std::string& path : visit.paths) {  // the same list on every rank: collective calls
+    const hid_t set = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
+    const hid_t space = H5Dget_space(set);
+    std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
+    H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    H5Sclose(space);
+    dims[0] = visit.rows;
+    const herr_t status = H5Dset_extent(set, dims.data());
+    H5Dclose(set);
+    check(status, "truncate " + path);
+  }
 }
 
 }  // namespace muscle_emg

@@ -10,9 +10,9 @@ namespace muscle_emg {
 
 RunLog::RunLog(MPI_Comm comm) : comm_(comm) { MPI_Comm_rank(comm, &rank_); }
 
-void RunLog::open(const std::string& path) {
+void RunLog::open(const std::string& path, bool append) {
   if (rank_ != 0) return;
-  file_.open(path);
+  file_.open(path, append ? std::ios::app : std::ios::trunc);
   file_ << early_;
   file_.flush();
   early_.clear();

@@ -1,5 +1,7 @@
 #include "muscle_emg/motor/motor_unit_stimulation.hpp"
 
+#include <algorithm>
+
 namespace muscle_emg {
 
 StimulusProtocol stimulus_protocol(const MotorStimulus& s) {
@@ -26,5 +28,12 @@ std::size_t MotorUnitStimulation::schedule_until(double t) {
   scheduled_until_ = t;
   return n;
 }
+
+void MotorUnitStimulation::resume(double from, double until) {
+  scheduled_until_ = std::max(0.0, from);
+  schedule_until(until);
+}
+
+double MotorUnitStimulation::longest_stimulus() const { return stimulation_.protocol(protocol_).duration; }
 
 }  // namespace muscle_emg

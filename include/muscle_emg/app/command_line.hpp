@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The command line: `muscle-emg SCENARIO.yaml [--set key.path=value ...] [--output DIR]
-/// [--dry-run [--ranks N]]`, plus `--help`, `--version` and `--scenario-reference`.
+/// [--dry-run [--ranks N]] [--restart DIR] [--overwrite]`, plus `--help`, `--version` and `--scenario-reference`.
 
 #include <string>
 #include <vector>
@@ -12,6 +12,8 @@ struct CommandLine {
   std::string scenario_file;
   std::vector<std::string> overrides;  ///< "key.path=value", in order
   std::string output_dir;              ///< empty: the scenario's output.directory
+  std::string restart_dir;             ///< --restart DIR: continue the run in DIR from its checkpoint
+  bool overwrite = false;              ///< --overwrite: replace an earlier run's output directory
   bool dry_run = false;
   int dry_run_ranks = 0;  ///< --ranks N with --dry-run: size a job of N ranks (0: this job's)
   bool exit_now = false;  ///< --help, --version, --scenario-reference: done after printing

@@ -20,8 +20,9 @@ namespace muscle_emg {
 /// Built once per run. Collective over the mesh's communicator.
 class EmgPhase {
  public:
-  EmgPhase(const MuscleMesh& mesh, const VolumeParameters& volume,
-           const ElectrodeParameters& electrode_parameters, const std::string& dir);
+  /// `resume_samples` >= 0: continue DIR/emg.h5 of an earlier run from that many samples.
+  EmgPhase(const MuscleMesh& mesh, const VolumeParameters& volume, const ElectrodeParameters& electrode_parameters,
+           const std::string& dir, long resume_samples = -1);
 
   /// Collective. Projects the fibers' Vm [mV] onto the 3D mesh, solves for phi_e from the
   /// previous one and records the electrodes at `time` [ms].

@@ -7,6 +7,7 @@
 
 #include <iosfwd>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "muscle_emg/app/command_line.hpp"
@@ -43,7 +44,10 @@ struct RunParameters {
   std::string directory = "output";
   bool write_fibers = true;
   bool write_volume = true;
-  bool write_gates = false;  ///< m, h, n into fibers.h5 beside Vm
+  bool write_gates = false;               ///< m, h, n into fibers.h5 beside Vm
+  double checkpoint_interval = 0.0;       ///< simulated time between checkpoints [ms], 0: none
+  double checkpoint_wall_interval = 0.0;  ///< wall time between checkpoints [ms], 0: none
+  double progress_interval = 10000.0;     ///< wall time between progress lines [ms]
 
   static void declare(ParameterRegistry& registry);
   static RunParameters from(const ScenarioView& scenario);
@@ -63,21 +67,34 @@ struct LoopState {
   long next_solve = 1;              ///< index of the next phi_e solve time (k volume.dt)
   long outputs_written = 0;         ///< output steps written (fibers.h5 and emg flushes)
   bool solved_since_write = false;  ///< a phi_e solve not yet in volume.h5
+  long next_checkpoint = 1;         ///< index of the next checkpoint time (k checkpoint.interval)
+
+  nlohmann::json to_json() const;
+  static LoopState from_json(const nlohmann::json& j);
 };
 
 /// A run: the scenario, and the parts built from it (mesh, motor units, fibers, the 3D EMG
 /// phase, outputs, probes) owned here, built in named phases by run().
 class Simulation {
  public:
-  /// Collective. Loads and validates the scenario (throws InputError), plans the decomposition.
+  /// Exit status of a run stopped by SIGTERM, SIGUSR1 or SIGINT after writing its checkpoint
+  /// (EX_TEMPFAIL: try again, with --restart).
+  static constexpr int interrupted_status = 75;
+
+  /// Collective. Loads and validates the scenario (throws InputError), plans the decomposition,
+  /// checks the output directory (an earlier run there needs --overwrite or --restart) and, with
+  /// --restart, that the checkpoint there was written by the same physics and discretization.
   /// Creates nothing on disk.
   Simulation(const CommandLine& command_line, MPI_Comm comm);
   ~Simulation();
 
   /// Rank 0 prints the decomposition, DOF counts and a memory estimate per rank.
   void report_dry_run(std::ostream& out) const;
-  /// Collective. Builds the solvers, runs the time loop, writes the output directory.
-  void run();
+  /// Collective. Builds the solvers, runs the time loop, writes the output directory. Returns
+  /// the exit status: 0, or interrupted_status when a signal stopped the run at a checkpoint.
+  /// A runtime failure on one rank ends the whole job (MPI_Abort) with one message; one that all
+  /// ranks meet together (a blow-up) flushes what was written, reports once and throws.
+  int run();
 
  private:
   // The phases of run(), in order; each builds the parts it names.
@@ -89,6 +106,15 @@ class Simulation {
   void open_series();
   void time_loop();
   void finish();
+
+  // Checkpoint/restart and what a stopped run leaves.
+  void check_output_directory(const CommandLine& command_line);
+  void check_checkpoint_scenario() const;
+  void restore_checkpoint();
+  void write_checkpoint();
+  void flush_outputs();
+  void write_summary(const std::string& state);
+  void report_progress(bool last);
 
   // Parts of the time loop.
   void stimulate(double t_next);
@@ -105,6 +131,14 @@ class Simulation {
   MotorUnitParameters motor_parameters_;
   int ranks_ = 1;
   int rank_ = 0;
+  bool overwrite_ = false;           // --overwrite: clear the earlier run's files first
+  std::string restart_dir_;          // --restart DIR, empty for a new run
+  nlohmann::json checkpoint_;        // the record of the checkpoint resumed from
+  double start_wall_ = 0.0;          // MPI_Wtime at the start of the time loop [s]
+  double start_time_ = 0.0;          // simulated time at the start of the time loop [ms]
+  double last_progress_wall_ = 0.0;  // [s]
+  double last_checkpoint_wall_ = 0.0;
+  int stop_signal_ = 0;  // the signal that stopped the run, 0 when none
   Decomposition decomposition_;
 
   // The run's parts, built by run()'s phases (null until then, or when switched off).

@@ -76,6 +76,9 @@ class OperatorSplitting {
   void check_blowup();
 
   double time() const { return static_cast<double>(steps_) * splitting_.dt_splitting; }  ///< [ms]
+  /// Continues from a checkpoint: `steps` splitting steps taken (the states are restored by
+  /// the caller into state(0..3)). Not collective.
+  void resume_at(long steps) { steps_ = steps; }
   long steps() const { return steps_; }
   /// The states as global Vecs of the fiber DM: 0 Vm [mV], 1 m, 2 h, 3 n.
   Vec state(int index) const { return states_[static_cast<std::size_t>(index)]; }

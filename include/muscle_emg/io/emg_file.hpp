@@ -30,7 +30,9 @@ class Hdf5File;
 class EmgFile {
  public:
   /// Collective. Creates the file and writes the electrodes. `electrodes` must outlive this.
-  EmgFile(const std::string& path, const Electrodes& electrodes, MPI_Comm comm);
+  /// With `resume_samples` >= 0, continues the file of an earlier run instead, keeping its
+  /// first `resume_samples` samples (those of its checkpoint).
+  EmgFile(const std::string& path, const Electrodes& electrodes, MPI_Comm comm, long resume_samples = -1);
   ~EmgFile();
   EmgFile(const EmgFile&) = delete;
   EmgFile& operator=(const EmgFile&) = delete;

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
-/// Probes: Vm at chosen fiber nodes recorded at every splitting step, written as time series
-/// into DIR/probes.h5 (collectively; each probe's owner writes its own series):
+/// Probes: Vm at chosen fiber nodes recorded at every splitting step, streamed as time series
+/// into DIR/probes.h5: samples are buffered and appended at every flush() (the run flushes with
+/// its other outputs and at every checkpoint), so a run that stops keeps what was flushed. Rank 0
+/// writes the file (serial HDF5: the probes' values are reduced to it, a few numbers per step):
 ///   /time            [steps]      times [ms]
 ///   /probes/nodes    [P, 3] int64 fiber node (i, j, k) of each probe
 ///   /probes/position [P, 3]       node position [cm]
@@ -34,20 +36,33 @@ struct ProbeParameters {
 
 class FiberProbes {
  public:
-  /// Not collective. `fiber_dm`: the fiber grid (must outlive this object).
-  FiberProbes(const ProbeParameters& parameters, DM fiber_dm);
+  /// Collective on `comm`. `fiber_dm`: the fiber grid (must outlive this object). Creates
+  /// DIR/probes.h5 (when there are probes); with `resume_samples` >= 0, continues the file of
+  /// an earlier run instead, keeping its first `resume_samples` samples.
+  FiberProbes(const ProbeParameters& parameters, DM fiber_dm, const std::string& directory, MPI_Comm comm,
+              long resume_samples = -1);
+  ~FiberProbes();
+  FiberProbes(const FiberProbes&) = delete;
+  FiberProbes& operator=(const FiberProbes&) = delete;
+
   bool empty() const { return nodes_.empty(); }
   /// Not collective. Records Vm (a global Vec of the fiber DM) at time t [ms].
   void record(double t, Vec vm);
-  /// Collective on `comm`. Writes DIR/probes.h5 with everything recorded so far.
-  void write(const std::string& directory, MPI_Comm comm) const;
+  /// Collective. Appends the samples recorded since the last flush to probes.h5 and flushes it.
+  void flush();
+  /// Samples in probes.h5 after the last flush.
+  long flushed_samples() const { return flushed_; }
 
  private:
   DM dm_;
-  std::vector<std::array<long, 3>> nodes_;  // (i, j, k) per probe
-  std::vector<long> local_;                 // local node index, or -1 when not owned
-  std::vector<double> times_;
-  std::vector<std::vector<double>> values_;  // per probe (owner only)
+  MPI_Comm comm_;
+  int rank_ = 0;
+  long file_ = -1;                           // rank 0: the HDF5 file (hid_t)
+  std::vector<std::array<long, 3>> nodes_;   // (i, j, k) per probe
+  std::vector<long> local_;                  // local node index, or -1 when not owned
+  std::vector<double> times_;                // samples since the last flush
+  std::vector<std::vector<double>> values_;  // per probe (owner only), since the last flush
+  long flushed_ = 0;
 };
 
 }  // namespace muscle_emg

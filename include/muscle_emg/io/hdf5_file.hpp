@@ -19,8 +19,9 @@ struct GridBox;
 
 class Hdf5File {
  public:
-  enum class Mode { create, read };
-  /// Collective on `comm`. `create` truncates an existing file.
+  enum class Mode { create, read, append };
+  /// Collective on `comm`. `create` truncates an existing file; `append` opens one for
+  /// reading and writing (a restarted run continuing its time series).
   Hdf5File(const std::string& path, Mode mode, MPI_Comm comm);
   ~Hdf5File();
   Hdf5File(const Hdf5File&) = delete;
@@ -58,6 +59,16 @@ class Hdf5File {
   void write_attribute(const std::string& name, const std::string& value);
   /// Flushes to disk (so a crashed run leaves readable steps).
   void flush();
+
+  /// Collective. True when the dataset or group `path` exists.
+  bool exists(const std::string& path) const;
+  /// Collective. Removes the link `path` (a dataset or group) when it exists.
+  void remove(const std::string& path);
+  /// Collective. All values of the double dataset `path` (every rank reads them).
+  std::vector<double> read_all(const std::string& path) const;
+  /// Collective. Cuts every extendible dataset (unlimited rows, as append_row makes them) to at
+  /// most `rows` rows: a restarted run drops what was recorded after its checkpoint.
+  void truncate_rows(std::size_t rows);
 
  private:
   hid_t create_dataset(const std::string& path, hid_t type, const std::vector<hsize_t>& dims);

@@ -17,8 +17,9 @@ namespace muscle_emg {
 class RunLog {
  public:
   explicit RunLog(MPI_Comm comm);
-  /// Starts writing DIR/run.log too (rank 0). Lines logged before are copied into it.
-  void open(const std::string& path);
+  /// Starts writing DIR/run.log too (rank 0), appending to it with `append` (a restarted run).
+  /// Lines logged before are copied into it.
+  void open(const std::string& path, bool append = false);
   /// Rank 0 prints `line` to stdout and the log; other ranks do nothing. Not collective.
   void info(const std::string& line);
 

@@ -24,6 +24,12 @@ class MotorUnitStimulation {
   /// reaches t.
   std::size_t schedule_until(double t);
   double scheduled_until() const { return scheduled_until_; }
+  /// Not collective. Continues a run from a checkpoint: schedules the firings that start in
+  /// [from, until), as the run had handed them over up to `until` (firings before `from` have
+  /// ended: from = now - longest_stimulus()).
+  void resume(double from, double until);
+  /// The duration of the MU stimulus [ms].
+  double longest_stimulus() const;
 
  private:
   const MotorUnits& units_;

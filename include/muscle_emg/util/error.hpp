@@ -31,6 +31,13 @@ class RuntimeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A runtime failure that every rank meets at the same point of the run (each throws it, e.g.
+/// after agreeing on a blow-up): the ranks can still flush their output together.
+class CollectiveError : public RuntimeError {
+ public:
+  using RuntimeError::RuntimeError;
+};
+
 [[noreturn]] void throw_verify_failure(const char* condition, const std::string& message,
                                        const char* file, int line);
 

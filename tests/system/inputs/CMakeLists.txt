@@ -6,5 +6,5 @@ foreach(input ${_inputs})
 endforeach()
 add_test(NAME system:inputs:demo:np2
          COMMAND ${CMAKE_SOURCE_DIR}/tests/support/mpirun.sh 2 $<TARGET_FILE:muscle-emg>
-                 ${CMAKE_SOURCE_DIR}/inputs/demo.yaml --output ${CMAKE_CURRENT_BINARY_DIR}/demo)
+                 ${CMAKE_SOURCE_DIR}/inputs/demo.yaml --output ${CMAKE_CURRENT_BINARY_DIR}/demo --overwrite)
 set_tests_properties(system:inputs:demo:np2 PROPERTIES PROCESSORS 2)

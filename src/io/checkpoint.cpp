@@ -1,0 +1,152 @@
+#include "muscle_emg/io/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <hdf5.h>
+#include <petscviewerhdf5.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "muscle_emg/util/error.hpp"
+#include "muscle_emg/util/petsc.hpp"
+
+namespace muscle_emg {
+
+namespace {
+
+std::string path_of(const std::string& directory) { return directory + "/" + Checkpoint::file_name; }
+
+// Rank 0's serial access to the record dataset (the parallel library opens a file serially
+// with the default access list).
+void write_record_serial(const std::string& path, const std::string& text) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file < 0) throw RuntimeError("checkpoint: cannot reopen " + path + " to write its record");
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, text.empty() ? 1 : text.size());
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t set = H5Dcreate2(file, "record", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t written = set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.c_str());
+  if (set >= 0) H5Dclose(set);
+  H5Sclose(space);
+  H5Tclose(type);
+  const herr_t closed = H5Fclose(file);
+  if (written < 0 || closed < 0) throw RuntimeError("checkpoint: cannot write the record of " + path);
+}
+
+// The record text, or "" when the file or its record is missing (HDF5's own error stack off).
+std::string read_record_serial(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) return "";
+  H5E_auto2_t old_func = nullptr;
+  void* old_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &old_func, &old_data);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  std::string text;
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file >= 0) {
+    const hid_t set = H5Dopen2(file, "record", H5P_DEFAULT);
+    if (set >= 0) {
+      const hid_t type = H5Dget_type(set);
+      const std::size_t size = H5Tget_size(type);
+      std::string buffer(size, '\0');
+      const hid_t memory = H5Tcopy(H5T_C_S1);
+      H5Tset_size(memory, size);
+      if (H5Dread(set, memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) >= 0) text = buffer;
+      H5Tclose(memory);
+      H5Tclose(type);
+      H5Dclose(set);
+    }
+    H5Fclose(file);
+  }
+  H5Eset_auto2(H5E_DEFAULT, old_func, old_data);
+  while (!text.empty() && text.back() == '\0') text.pop_back();
+  return text;
+}
+
+void sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+}  // namespace
+
+bool Checkpoint::exists(const std::string& directory) {
+  return !read_record_serial(path_of(directory)).empty();
+}
+
+void Checkpoint::write(const std::string& directory, const nlohmann::json& record,
+                       const std::vector<std::pair<std::string, Vec>>& vecs, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const std::string final_path = path_of(directory), tmp = final_path + ".tmp";
+  {
+    PetscViewer viewer = nullptr;
+    MUSCLE_EMG_PETSC(PetscViewerHDF5Open(comm, tmp.c_str(), FILE_MODE_WRITE, &viewer));
+    for (const auto& [name, v] : vecs) {
+      const char* old_name = nullptr;
+      MUSCLE_EMG_PETSC(PetscObjectGetName(reinterpret_cast<PetscObject>(v), &old_name));
+      const std::string keep = old_name ? old_name : "";
+      MUSCLE_EMG_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), name.c_str()));
+      MUSCLE_EMG_PETSC(VecView(v, viewer));
+      MUSCLE_EMG_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), keep.c_str()));
+    }
+    MUSCLE_EMG_PETSC(PetscViewerDestroy(&viewer));
+  }
+  int failed = 0;
+  std::string message;
+  if (rank == 0) {
+    try {
+      write_record_serial(tmp, record.dump());
+      sync_file(tmp);
+      if (std::rename(tmp.c_str(), final_path.c_str()) != 0) {
+        throw RuntimeError("checkpoint: cannot rename " + tmp + " to " + final_path);
+      }
+      sync_file(directory);
+    } catch (const RuntimeError& e) {
+      failed = 1;
+      message = e.what();
+    }
+  }
+  MPI_Bcast(&failed, 1, MPI_INT, 0, comm);
+  if (failed) throw RuntimeError(rank == 0 ? message : "checkpoint: rank 0 failed to write " + final_path);
+}
+
+nlohmann::json Checkpoint::read_record(const std::string& directory, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  std::string text;
+  if (rank == 0) text = read_record_serial(path_of(directory));
+  unsigned long size = text.size();
+  MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG, 0, comm);
+  text.resize(size);
+  MPI_Bcast(text.data(), static_cast<int>(size), MPI_CHAR, 0, comm);
+  if (text.empty()) {
+    throw InputError("--restart: " + path_of(directory) +
+                     ": no complete checkpoint there (expected a run's output directory with checkpoint.h5)");
+  }
+  nlohmann::json record = nlohmann::json::parse(text, nullptr, false);
+  if (record.is_discarded() || !record.contains("format")) {
+    throw InputError("--restart: " + path_of(directory) + ": the checkpoint's record is not valid");
+  }
+  return record;
+}
+
+void Checkpoint::read_vecs(const std::string& directory, const std::vector<std::pair<std::string, Vec>>& vecs,
+                           MPI_Comm comm) {
+  PetscViewer viewer = nullptr;
+  MUSCLE_EMG_PETSC(PetscViewerHDF5Open(comm, path_of(directory).c_str(), FILE_MODE_READ, &viewer));
+  for (const auto& [name, v] : vecs) {
+    const char* old_name = nullptr;
+    MUSCLE_EMG_PETSC(PetscObjectGetName(reinterpret_cast<PetscObject>(v), &old_name));
+    const std::string keep = old_name ? old_name : "";
+    MUSCLE_EMG_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), name.c_str()));
+    MUSCLE_EMG_PETSC(VecLoad(v, viewer));
+    MUSCLE_EMG_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), keep.c_str()));
+  }
+  MUSCLE_EMG_PETSC(PetscViewerDestroy(&viewer));
+}
+
+}  // namespace muscle_emg
