@@ -3,7 +3,7 @@
 semi-transparent volume coloured by phi_e, seen from the side, at a time with action potentials
 travelling (or --time), colour ranges over the whole run; saves PNGs and a ParaView state.
 
-  scripts/view.py RUN_DIR [--time MS] [--output PNG] [--animate [FRAMES_DIR]] [--size W H]
+  scripts/view.py RUN_DIR [--time MS] [--output PNG] [--animate [FRAMES_DIR] [--every N]] [--size W H]
 
 Writes RUN_DIR/view.png (or --output), RUN_DIR/view.pvsm (open the same view in the GUI:
 paraview --state=RUN_DIR/view.pvsm) and with --animate a PNG per output step in FRAMES_DIR
@@ -91,7 +91,7 @@ def build(run, stats, size=(1600, 700)):
         view.ViewSize = list(size)
     view.Background = [1, 1, 1]
     view.UseColorPaletteForBackground = 0
-    view.OrientationAxesVisibility = 1
+    view.OrientationAxesVisibility = 0  # it would sit on the Vm legend
 
     def colour(display, field, preset, value_range, title):
         pv.ColorBy(display, ("POINTS", field))
@@ -165,9 +165,10 @@ def render(args):
         frames = args.animate or os.path.join(run, "frames")
         os.makedirs(frames, exist_ok=True)
         pv.SaveAnimation(os.path.join(frames, "view.png"), view, ImageResolution=list(args.size),
-                         FrameWindow=[0, len(stats["times"]) - 1])
-        print(f"view: {len(stats['times'])} frames in {frames}/view.*.png "
-              f"(a film: ffmpeg -i {frames}/view.%04d.png view.mp4)")
+                         FrameWindow=[0, len(stats["times"]) - 1], FrameStride=args.every)
+        count = len(range(0, len(stats["times"]), args.every))
+        print(f"view: {count} frames in {frames}/view.*.png "
+              f"(a film: ffmpeg -pattern_type glob -i '{frames}/view.*.png' view.mp4)")
 
 
 def main():
@@ -176,6 +177,7 @@ def main():
     parser.add_argument("--time", type=float, help="output time to show [ms] (default: the most APs travelling)")
     parser.add_argument("--output", help="the PNG (default RUN/view.png)")
     parser.add_argument("--animate", nargs="?", const="", help="also a PNG per output step in this folder (default RUN/frames)")
+    parser.add_argument("--every", type=int, default=1, metavar="N", help="with --animate: every N-th output step")
     parser.add_argument("--size", type=int, nargs=2, default=(1600, 700), metavar=("W", "H"))
     args = parser.parse_args()
     if any(a == "" for a in sys.argv[1:]):

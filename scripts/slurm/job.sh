@@ -45,6 +45,11 @@ fi
 run_dir=${restart:-$output}
 
 jobid=${SLURM_JOB_ID:-none}
+# A queued resume job whose run has finished meanwhile (scripts/submit --resumes K) has nothing to do.
+if [ -n "$restart" ] && grep -q '"state": *"completed"' "$restart/summary.json" 2>/dev/null; then
+  echo "job $jobid: the run in $restart is complete: nothing to resume"
+  exit 0
+fi
 echo "job $jobid: $exe $scenario ${args[*]} on ${SLURM_NTASKS:-?} ranks, ${SLURM_JOB_NUM_NODES:-?} node(s); output $run_dir"
 
 launcher=(srun --mpi=pmix --distribution=block:block --kill-on-bad-exit=1)

@@ -21,19 +21,25 @@ export SLURM_CONF=$cluster/slurm.conf
 export MUSCLE_EMG_ROOT=$work/root
 mkdir -p "$MUSCLE_EMG_ROOT/bin" && ln -s "$src/scripts" "$MUSCLE_EMG_ROOT/scripts" && ln -s "$bin" "$MUSCLE_EMG_ROOT/bin/muscle-emg"
 
-# The demo's first 8 ms (motor units firing, so the checkpoint carries their schedule too).
+# The demo's first 6 ms (motor units fire from 1.2 ms on: the checkpoint carries their schedule).
 scenario=$work/elsewhere/muscle.yaml
 cp "$src/inputs/demo.yaml" "$scenario"
-sets=(--set simulation.end_time=8ms --set output.interval=0.5ms)
+# A checkpoint every 2 ms as well: the cancel comes after the first, the resume starts from the
+# newer one the signal writes.
+sets=(--set simulation.end_time=6ms --set output.interval=0.5ms --set volume.dt=1ms --set checkpoint.interval=2ms)
 cd "$work"
 
 job_state() { # JOB -> "STATE EXIT" from the job completion log, empty while the job is not done
   sed -n "s/^JobId=$1 .*JobState=\([A-Z_]*\) .* ExitCode=\([0-9]*\):.*/\1 \2/p" "$cluster/log/jobcomp.txt" 2>/dev/null
 }
-wait_done() { # JOB SECONDS
+wait_done() { # JOB SECONDS: until the job and all its processes have ended (a cancelled job is
+  # logged CANCELLED at once, then COMPLETING while its ranks write the checkpoint)
   local i
   for ((i = 0; i < $2 * 5; i++)); do
-    [ -n "$(job_state "$1")" ] && return 0
+    case $(squeue -h -j "$1" -o %T 2>/dev/null) in
+      PENDING | CONFIGURING | RUNNING | COMPLETING | *COMPLETING*) ;;
+      *) [ -n "$(job_state "$1")" ] && return 0 ;;
+    esac
     sleep 0.2
   done
   echo "job $1 did not end within $2 s: $(squeue 2>&1)" >&2
@@ -62,10 +68,9 @@ echo "uninterrupted job: $(($(date +%s) - start)) s"
 first=$(sed -n 's/^submit: job \([0-9]*\) runs.*/\1/p' submit.txt)
 resume=$(sed -n 's/^submit: job \([0-9]*\) resumes.*/\1/p' submit.txt)
 [ -n "$first" ] && [ -n "$resume" ] || { echo "scripts/submit did not report two jobs" >&2; exit 1; }
-# Mid-run: once fibers.xdmf names 6 of the 17 output steps.
+# Mid-run: once the first periodic checkpoint (t = 2 ms of 6) is there.
 for ((i = 0; i < 1500; i++)); do
-  steps=$(grep -c '<Time ' "$work/run/fibers.xdmf" 2>/dev/null || true)
-  [ "${steps:-0}" -ge 6 ] && break
+  [ -f "$work/run/checkpoint.h5" ] && break
   [ -z "$(job_state "$first")" ] || { echo "job $first ended before it was cancelled: $(job_state "$first")" >&2; cat ./*-"$first".out; exit 1; }
   sleep 0.2
 done
@@ -75,7 +80,7 @@ if "$src/scripts/submit" "$scenario" --ranks 2 --output "$work/run" "${sets[@]}"
   exit 1
 fi
 scancel "$first"
-echo "cancelled job $first at $(grep -c '<Time ' "$work/run/fibers.xdmf") output steps"
+echo "cancelled job $first at $(grep -c '<Time ' "$work/run/fibers.xdmf") of 13 output steps"
 wait_done "$first" 60
 cat ./*-"$first".out
 # SLURM logs a cancelled job at the cancel, exit code 0: the job's own lines tell its status.
@@ -86,6 +91,7 @@ grep -q -- "--restart" ./*-"$first".out || { echo "job $first did not say how to
 wait_done "$resume" 300
 cat ./*-"$resume".out
 [ "$(job_state "$resume")" = "COMPLETED 0" ] || { echo "resume job $resume: $(job_state "$resume")" >&2; exit 1; }
+grep -q "restarted from the checkpoint" ./*-"$resume".out || { echo "job $resume did not restart from the checkpoint" >&2; exit 1; }
 echo "interrupted + resumed jobs: $(($(date +%s) - start)) s since the reference started"
 
 $python "$here/check_resumed.py" "$work/reference" "$work/run"
