@@ -14,6 +14,7 @@ build() below; scripts/view_state.py builds the same in the ParaView GUI.
 import argparse
 import json
 import os
+import random
 import shutil
 import subprocess
 import sys
@@ -192,7 +193,9 @@ def main():
                 sys.exit(f"view.py: {tool} not found: apt-get install --no-install-recommends paraview python3-paraview xvfb")
         env = dict(os.environ, MUSCLE_EMG_VIEW_XVFB="1")
         screen = f"-screen 0 {args.size[0]}x{args.size[1]}x24"
-        sys.exit(subprocess.run(["xvfb-run", "-a", "-s", screen, "pvbatch", os.path.abspath(__file__)] + sys.argv[1:],
+        # -a from a random server number: sessions that all start at :99 race for it.
+        server = ["-a", "-n", str(random.randint(100, 999))]
+        sys.exit(subprocess.run(["xvfb-run", *server, "-s", screen, "pvbatch", os.path.abspath(__file__)] + sys.argv[1:],
                                 env=env).returncode)
     render(args)
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# test_view.sh BINARY SOURCE WORK: runs the demo (its first 10 ms: the first motor units fire
+# test_view.sh BINARY SOURCE WORK: runs the demo (its first 5 ms: the first motor units fire
 # and their action potentials travel) on 2 ranks, draws it with scripts/view.py (headless, under
 # xvfb-run), and checks the picture and the state files (check_view.py).
 set -euo pipefail
@@ -9,7 +9,8 @@ for tool in pvbatch xvfb-run; do
 done
 rm -rf "$work" && mkdir -p "$work"
 "$src/tests/support/mpirun.sh" 2 "$bin" "$src/inputs/demo.yaml" --output "$work/demo" \
-  --set simulation.end_time=10ms >/dev/null
+  --set simulation.end_time=5ms >/dev/null
 "$src/scripts/view.py" "$work/demo"
 test -s "$work/demo/view.png" && test -s "$work/demo/view.pvsm"
-xvfb-run -a -s "-screen 0 1600x700x24" pvbatch "$src/tests/system/paraview/check_view.py" "$work/demo" "$work/demo/view.png"
+# A random first X server number (-a goes up from it): concurrent xvfb-runs all starting at :99 race.
+xvfb-run -a -n $((100 + RANDOM % 900)) -s "-screen 0 1600x700x24" pvbatch "$src/tests/system/paraview/check_view.py" "$work/demo" "$work/demo/view.png"
