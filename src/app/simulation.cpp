@@ -330,7 +330,6 @@ void Simulation::build_motor_units() {
   }
   auto scope = timer_->scope("output");
   const std::string& dir = run_parameters_.directory;
-  if (!restart_dir_.empty()) return;  // the ground truth of the run is there already (the same)
   write_motor_units_h5(dir + "/motor_units.h5", *motor_units_, mesh_->geometry(), comm_);
   write_firings_csv(dir + "/firings.csv", motor_units_->firing_times(), comm_);
   log_->info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv",
@@ -567,6 +566,11 @@ void Simulation::report_progress(bool last) {
   std::string shares;
   for (const char* phase : {"0D", "1D", "3D", "output"}) {
     shares += fmt::format(" {} {:.0f}%", phase, total > 0 ? 100.0 * timer_->seconds(phase) / total : 0.0);
+  }
+  if (!last && done <= 0) {
+    log_->info(fmt::format("start t = {:g} / {:g} ms ({:.1f} %), {} splitting steps to go", t, end,
+                           end > 0 ? 100.0 * t / end : 100.0, loop_.steps - loop_.step));
+    return;
   }
   log_->info(
       fmt::format("{} t = {:g} / {:g} ms ({:.1f} %), wall {}, ETA {}, {:.3g} ms simulated per wall-minute;{}",
