@@ -4,5 +4,5 @@
 add_test(NAME system:slurm_cancel_and_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.sh $<TARGET_FILE:muscle-emg>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work)
-# RUN_SERIAL: the private SLURM's node has the machine's cores; its jobs take 2 of them.
-set_tests_properties(system:slurm_cancel_and_resume PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 RUN_SERIAL TRUE TIMEOUT 900)
+# PROCESSORS 2: the private SLURM's jobs take 2 ranks (ctest -j2 runs nothing beside it).
+set_tests_properties(system:slurm_cancel_and_resume PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 900)
