@@ -51,6 +51,10 @@ if [ -x "$src/build/bin/muscle-emg" ]; then
   (unset MUSCLE_EMG_ROOT && sbatch --wait --output=by-hand.out "$src/scripts/slurm/one-node.sbatch" "$scenario" --dry-run >/dev/null) ||
     { cat by-hand.out; echo "the template did not run muscle-emg from its own folder" >&2; exit 1; }
   grep -q "(valid)" by-hand.out && echo "a template submitted by hand ran $src/build/bin/muscle-emg"
+  # The multi-node template, squeezed onto the one node (sbatch options override #SBATCH lines).
+  (unset MUSCLE_EMG_ROOT && sbatch --wait --nodes=1 --ntasks-per-node=2 --output=multi.out \
+    "$src/scripts/slurm/multi-node.sbatch" "$scenario" --dry-run >/dev/null) && grep -q "(valid)" multi.out ||
+    { cat multi.out; echo "the multi-node template did not run" >&2; exit 1; }
 else
   echo "no $src/build/bin/muscle-emg: the template's own-path lookup is not tried"
 fi
