@@ -1,6 +1,7 @@
 // muscle-emg: simulation of skeletal muscle activation and the EMG it produces.
 // main() composes the solvers through Simulation and maps failures to exit codes:
 // 0 success, 2 bad input (scenario, command line), 1 the run failed.
+#include <hdf5.h>
 #include <petscsys.h>
 
 #include <iostream>
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   if (PetscInitialize(&petsc_argc, &argv, nullptr, nullptr) != 0) return 1;
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // HDF5's error stack on stderr: our errors say what failed
   int status = 0;
   try {
     const CommandLine cli = CommandLine::parse(argc, argv);

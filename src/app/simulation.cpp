@@ -96,7 +96,17 @@ namespace {
 // The signal that asked the run to stop (SIGTERM from scancel or a time limit, SIGUSR1 from
 // SLURM's --signal, SIGINT from Ctrl-C), 0 while none.
 volatile std::sig_atomic_t stop_request = 0;
-extern "C" void request_stop(int signal) { stop_request = signal; }
+extern "C" void request_stop(int signal) {
+  if (stop_request != 0) {  // a second signal: stop at once (Ctrl-C twice, mpirun's abort)
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+  }
+  stop_request = signal;
+}
+
+void restore_default_handlers() {
+  for (const int signal : {SIGTERM, SIGUSR1, SIGINT}) std::signal(signal, SIG_DFL);
+}
 
 void install_stop_handlers() {
   struct sigaction action {};
@@ -140,6 +150,14 @@ bool run_file(const std::filesystem::path& p) {
   static const std::set<std::string> names{"run.log", "summary.json", "firings.csv", Checkpoint::file_name};
   static const std::set<std::string> extensions{".h5", ".xdmf", ".tmp", ".png", ".mat", ".pvsm", ".csv"};
   return names.count(p.filename().string()) > 0 || extensions.count(p.extension().string()) > 0;
+}
+
+// "; the disk of DIR is full" when it has almost no room left (the likely cause of a failed write).
+std::string disk_hint(const std::string& dir) {
+  std::error_code ec;
+  const auto space = std::filesystem::space(dir, ec);
+  if (ec || space.available > (1u << 20)) return "";
+  return fmt::format("; the disk of {} is full ({} bytes free)", dir, space.available);
 }
 
 std::string duration_text(double seconds) {
@@ -269,12 +287,13 @@ int Simulation::run() {
   } catch (const std::exception& e) {
     // One rank's failure (I/O, a solver, memory) while others may wait in a collective call:
     // the parallel files cannot be closed in step, so report it and take the whole job down.
-    // Ranks other than 0 wait a moment, so that a failure every rank meets is told once.
-    if (rank_ != 0) usleep(500000);
+    // Ranks other than 0 wait five seconds, so that a failure every rank meets is told once.
+    restore_default_handlers();  // MPI_Abort's SIGTERM from mpirun must end this rank
+    if (rank_ != 0) usleep(5000000);
     std::cerr << fmt::format(
-                     "error: [rank {}] {} (runtime failure: the job stops; output flushed before it is "
-                     "intact)\n",
-                     rank_, e.what())
+                     "error: [rank {}] {}{} (runtime failure: the job stops; the output flushed before it "
+                     "is intact)\n",
+                     rank_, e.what(), disk_hint(run_parameters_.directory))
               << std::flush;
     MPI_Abort(comm_, 1);
   }

@@ -150,13 +150,25 @@ void GridSeries::write_cell_field(const std::string& name, const std::vector<dou
 }
 
 void GridSeries::write_step(double time, const std::vector<Field>& fields) {
+  // Fault injection for the tests: the last rank fails alone, as a full disk or a broken node
+  // would, while the others enter the collective write (which must not hang the job).
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm_, &rank);
+  MPI_Comm_size(comm_, &ranks);
+  if (times_.size() == 3 && rank == ranks - 1 && fault_requested("write-fails")) {
+    throw RuntimeError(name_ + ".h5: injected write failure (MUSCLE_EMG_FAULT=write-fails)");
+  }
   const std::string group = "/steps/" + step_name(times_.size()) + "/";
   std::vector<std::pair<std::string, int>> names;
   for (const auto& f : fields) {
     const std::vector<double> values = owned_values(f.values);
     MUSCLE_EMG_VERIFY(static_cast<PetscInt>(values.size()) == box_.count() * f.components,
                       "field " + f.name + " does not live on the " + name_ + " grid");
-    file_->write_box(group + f.name, nodes_, box_, f.components, values.data());
+    try {
+      file_->write_box(group + f.name, nodes_, box_, f.components, values.data());
+    } catch (const RuntimeError& e) {
+      throw RuntimeError(directory_ + "/" + name_ + ".h5: " + e.what());  // which file
+    }
     names.emplace_back(f.name, f.components);
   }
   MUSCLE_EMG_VERIFY(times_.empty() || names == step_fields_, "output fields changed between steps");

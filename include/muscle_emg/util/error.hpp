@@ -38,6 +38,10 @@ class CollectiveError : public RuntimeError {
   using RuntimeError::RuntimeError;
 };
 
+/// Fault injection for the tests of failure handling: true when the environment variable
+/// MUSCLE_EMG_FAULT (a comma-separated list) names `fault`. Documented in docs/checkpoint.md.
+bool fault_requested(const std::string& fault);
+
 [[noreturn]] void throw_verify_failure(const char* condition, const std::string& message,
                                        const char* file, int line);
 
