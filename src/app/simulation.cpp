@@ -160,6 +160,17 @@ std::string disk_hint(const std::string& dir) {
   return fmt::format("; the disk of {} is full ({} bytes free)", dir, space.available);
 }
 
+// `text` as one word for a POSIX shell (single-quoted unless it is plain).
+std::string shell_quoted(const std::string& text) {
+  if (!text.empty() &&
+      text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@%") ==
+          std::string::npos)
+    return text;
+  std::string q = "'";
+  for (const char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 std::string duration_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const auto s = static_cast<long>(std::lround(seconds));
@@ -184,6 +195,7 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
   if (!command_line.output_dir.empty()) run_parameters_.directory = command_line.output_dir;
   if (!command_line.restart_dir.empty()) run_parameters_.directory = command_line.restart_dir;
   restart_dir_ = command_line.restart_dir;
+  for (const std::string& o : command_line.overrides) overrides_text_ += " --set " + shell_quoted(o);
   overwrite_ = command_line.overwrite;
   if (!command_line.dry_run) check_output_directory(command_line);
   int planned_ranks = ranks_;
@@ -300,10 +312,10 @@ int Simulation::run() {
   if (stop_signal_ != 0) {
     write_checkpoint();
     write_summary("interrupted");
-    log_->info(
-        fmt::format("interrupted by {} at t = {:g} ms: checkpoint written; resume with: muscle-emg {} "
-                    "--restart {}",
-                    signal_name(stop_signal_), fibers_->time(), scenario_.file(), run_parameters_.directory));
+    log_->info(fmt::format(
+        "interrupted by {} at t = {:g} ms: checkpoint written; resume with: muscle-emg {}{} --restart {}",
+        signal_name(stop_signal_), fibers_->time(), shell_quoted(scenario_.file()), overrides_text_,
+        shell_quoted(run_parameters_.directory)));
     return interrupted_status;
   }
   finish();
@@ -656,10 +668,10 @@ void Simulation::finish() {
     emg_->emg.close();
   }
   write_summary("completed");
-  log_->info(
-      fmt::format("output in {}: fibers.xdmf, volume.xdmf (ParaView: File > Open, pick the Xdmf3 reader), "
-                  "emg.h5 (scripts/plot_emg.py draws it)",
-                  run_parameters_.directory));
+  log_->info(fmt::format(
+      "output in {}: fibers.xdmf, volume.xdmf (scripts/view.py draws them; ParaView: Xdmf3 Reader T), "
+      "emg.h5 (scripts/plot_emg.py draws it)",
+      run_parameters_.directory));
 }
 
 }  // namespace muscle_emg

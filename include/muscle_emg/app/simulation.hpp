@@ -133,6 +133,7 @@ class Simulation {
   int rank_ = 0;
   bool overwrite_ = false;           // --overwrite: clear the earlier run's files first
   std::string restart_dir_;          // --restart DIR, empty for a new run
+  std::string overrides_text_;       // " --set k=v ..." as given, for the resume line
   nlohmann::json checkpoint_;        // the record of the checkpoint resumed from
   double start_wall_ = 0.0;          // MPI_Wtime at the start of the time loop [s]
   double start_time_ = 0.0;          // simulated time at the start of the time loop [ms]
