@@ -79,6 +79,9 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
   } catch (const RuntimeError& e) {
     throw InputError(std::string(command_line.scenario_file) + ": parallel: " + e.what());
   }
+  const double check_start = MPI_Wtime();
+  MuscleMesh::validate(mesh_parameters_, comm);  // a mesh file's contents, before any output
+  mesh_check_seconds_ = MPI_Wtime() - check_start;
 }
 
 Simulation::~Simulation() = default;
@@ -103,8 +106,10 @@ void Simulation::run() {
     MPI_Barrier(comm_);
     log.open(dir + "/run.log");
     log.info(fmt::format("muscle-emg {}: {} on {} ranks", MUSCLE_EMG_VERSION, scenario_.file(), ranks_));
-    mesh = std::make_unique<MuscleMesh>(mesh_parameters_, comm_);
+    mesh = std::make_unique<MuscleMesh>(mesh_parameters_, decomposition_, comm_);
     log.info("decomposition " + mesh->decomposition().text());
+    timer.add("init.mesh_check", mesh_check_seconds_);
+    timer.add("init.mesh_read", mesh->read_seconds());
   }
   std::unique_ptr<MotorUnits> motor_units;
   if (motor_parameters_.enabled) {
@@ -114,7 +119,7 @@ void Simulation::run() {
                                                  run_parameters_.end_time, comm_);
     }
     auto scope = timer.scope("output");
-    write_motor_units_h5(dir + "/motor_units.h5", *motor_units, mesh->geometry(), comm_);
+    write_motor_units_h5(dir + "/motor_units.h5", *motor_units, *mesh, comm_);
     write_firings_csv(dir + "/firings.csv", motor_units->firing_times(), comm_);
     log.info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv", motor_units->pool().count()));
   }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <tuple>
 
@@ -25,7 +26,7 @@ const char* source_name(FiringSource s) {
 }
 
 // The per-fiber datasets: the k = 0 slice of the fiber grid, [Fx Fy] in natural order.
-void write_fiber_datasets(Hdf5File& file, const MotorUnits& units, const Geometry& geometry) {
+void write_fiber_datasets(Hdf5File& file, const MotorUnits& units, const MuscleMesh& mesh) {
   const FiberColumns& c = units.columns();
   const std::array<std::int64_t, 3> global{c.fibers_x, c.fibers_y, 1};
   GridBox slice{c.box.xs, c.box.ys, 0, c.box.nx, c.box.ny, 1};
@@ -33,14 +34,12 @@ void write_fiber_datasets(Hdf5File& file, const MotorUnits& units, const Geometr
   const auto local = static_cast<std::size_t>(slice.count());
   std::vector<std::int64_t> mu(local), node(local);
   std::vector<double> position(3 * local);
-  const double dz = geometry.parameters().length / static_cast<double>(c.fiber_nodes - 1);
   std::size_t n = 0;
   for (PetscInt j = slice.ys; j < slice.ys + slice.ny; ++j) {
     for (PetscInt i = slice.xs; i < slice.xs + slice.nx; ++i, ++n) {
       mu[n] = units.pool().motor_unit_of(i, j);
       node[n] = units.junction_node(i, j);
-      const auto [x, y] = c.logical_position(i, j);
-      const Point3 p = geometry.muscle_point(x, y, dz * static_cast<double>(node[n]));
+      const Point3 p = mesh.fiber_point(i, j, static_cast<PetscInt>(node[n]));
       for (int d = 0; d < 3; ++d)
         position[3 * n + static_cast<std::size_t>(d)] = p[static_cast<std::size_t>(d)];
     }
@@ -50,18 +49,49 @@ void write_fiber_datasets(Hdf5File& file, const MotorUnits& units, const Geometr
   file.write_box("/fibers/junction_position", global, slice, 3, position.data());
 }
 
-void write_motor_unit_table(Hdf5File& file, const MotorUnits& units, const Geometry& geometry) {
+// Territory centres [cm] at mid-length: from the geometry's formula, or (mesh file) the nearest
+// fiber's node, given by the rank that owns it (one Allreduce for all MUs).
+std::vector<double> territory_centre_positions(const MotorUnits& units, const MuscleMesh& mesh,
+                                               MPI_Comm comm) {
+  const MotorUnitPool& pool = units.pool();
+  const Geometry& geometry = mesh.geometry();
+  std::vector<double> out(3 * static_cast<std::size_t>(pool.count()), 0.0);
+  const FiberColumns& c = units.columns();
+  const PetscInt k = (c.fiber_nodes - 1) / 2;
+  for (int m = 0; m < pool.count(); ++m) {
+    const MotorUnitTerritory& t = pool.territories()[static_cast<std::size_t>(m)];
+    Point3 p{0.0, 0.0, 0.0};
+    if (geometry.parameters().shape != Shape::file) {
+      p = geometry.muscle_point(t.x, t.y, 0.5 * geometry.parameters().length);
+    } else {
+      auto nearest = [](double X, PetscInt n) {
+        return static_cast<PetscInt>(std::lround(0.5 * (X + 1.0) * (n - 1)));
+      };
+      const PetscInt i = nearest(t.x, c.fibers_x), j = nearest(t.y, c.fibers_y);
+      const GridBox& b = c.box;
+      const bool mine =
+          b.count() > 0 && i >= b.xs && i < b.xs + b.nx && j >= b.ys && j < b.ys + b.ny && c.owns_node(k);
+      if (mine) p = mesh.fiber_point(i, j, k);
+    }
+    std::copy(p.begin(), p.end(), out.begin() + 3 * m);
+  }
+  if (geometry.parameters().shape == Shape::file) {
+    MPI_Allreduce(MPI_IN_PLACE, out.data(), static_cast<int>(out.size()), MPI_DOUBLE, MPI_SUM, comm);
+  }
+  return out;
+}
+
+void write_motor_unit_table(Hdf5File& file, const MotorUnits& units, const MuscleMesh& mesh, MPI_Comm comm) {
   const MotorUnitPool& pool = units.pool();
   const auto n = static_cast<std::int64_t>(pool.count());
-  std::vector<double> threshold, peak, centre, centre_position, radius;
+  std::vector<double> threshold, peak, centre, radius;
+  const std::vector<double> centre_position = territory_centre_positions(units, mesh, comm);
   for (int m = 0; m < pool.count(); ++m) {
     threshold.push_back(units.recruitment().threshold(m));
     peak.push_back(units.recruitment().peak_rate(m));
     const MotorUnitTerritory& t = pool.territories()[static_cast<std::size_t>(m)];
     centre.insert(centre.end(), {t.x, t.y});
     radius.push_back(t.radius);
-    const Point3 p = geometry.muscle_point(t.x, t.y, 0.5 * geometry.parameters().length);
-    centre_position.insert(centre_position.end(), p.begin(), p.end());
   }
   file.write_replicated("/motor_units/share", pool.shares(), {n});
   file.write_replicated("/motor_units/fiber_count", pool.fiber_counts(), {n});
@@ -90,7 +120,7 @@ void write_firings(Hdf5File& file, const FiringTimes& times) {
 
 }  // namespace
 
-void write_motor_units_h5(const std::string& path, const MotorUnits& units, const Geometry& geometry,
+void write_motor_units_h5(const std::string& path, const MotorUnits& units, const MuscleMesh& mesh,
                           MPI_Comm comm) {
   Hdf5File file(path, Hdf5File::Mode::create, comm);
   const MotorUnitParameters& p = units.parameters();
@@ -100,8 +130,8 @@ void write_motor_units_h5(const std::string& path, const MotorUnits& units, cons
   file.write_attribute("seed", std::to_string(p.pool.seed));
   file.write_attribute("fiber_grid", fmt::format("{} x {} fibers of {} nodes", units.columns().fibers_x,
                                                  units.columns().fibers_y, units.columns().fiber_nodes));
-  write_fiber_datasets(file, units, geometry);
-  write_motor_unit_table(file, units, geometry);
+  write_fiber_datasets(file, units, mesh);
+  write_motor_unit_table(file, units, mesh, comm);
   write_firings(file, units.firing_times());
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "muscle_emg/util/error.hpp"
+
 namespace muscle_emg {
 
 double Geometry::radius(double z) const {
@@ -11,16 +13,21 @@ double Geometry::radius(double z) const {
   return p_.radius_end + (p_.radius_max - p_.radius_end) * std::sin(std::numbers::pi * z / p_.length);
 }
 
+double Geometry::centre_x(double z) const {
+  if (p_.shape != Shape::spindle || p_.bend == 0.0) return 0.0;
+  return p_.bend * std::sin(2.0 * std::numbers::pi * z / p_.length);
+}
+
 Point3 Geometry::muscle_point(double X, double Y, double z) const {
+  MUSCLE_EMG_VERIFY(p_.shape != Shape::file, "a mesh file's geometry has no formula");
   if (p_.shape == Shape::cuboid) return {0.5 * p_.width * X, 0.5 * p_.height * Y, z};
   const double R = radius(z);
   const double u = X * std::sqrt(std::max(0.0, 1.0 - 0.5 * Y * Y));
   const double v = Y * std::sqrt(std::max(0.0, 1.0 - 0.5 * X * X));
-  return {R * u, R * v, z};
+  return {centre_x(z) + R * u, R * v, z};
 }
 
-Point3 Geometry::layer_point(double X, double Y, double ox, double oy, double tx, double ty,
-                             double z) const {
+Point3 Geometry::layer_point(double X, double Y, double ox, double oy, double tx, double ty, double z) const {
   if (tx == 0.0 && ty == 0.0) return muscle_point(X, Y, z);
   if (p_.shape == Shape::cuboid) {
     const double sx = X < 0 ? -1.0 : 1.0;
@@ -36,7 +43,8 @@ Point3 Geometry::layer_point(double X, double Y, double ox, double oy, double tx
   const Point3 surface = muscle_point(Xe / rho, Ye / rho, z);
   const double R = radius(z);
   const double scale = (R + std::max(tx, ty)) / R;
-  return {surface[0] * scale, surface[1] * scale, z};
+  const double c = centre_x(z);
+  return {c + (surface[0] - c) * scale, surface[1] * scale, z};
 }
 
 }  // namespace muscle_emg

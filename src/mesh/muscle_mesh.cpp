@@ -1,18 +1,67 @@
 #include "muscle_emg/mesh/muscle_mesh.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
+
+#include <fmt/format.h>
+#include <mpi.h>
 
 #include "muscle_emg/scenario/scenario.hpp"
 #include "muscle_emg/util/error.hpp"
 
 namespace muscle_emg {
 
+namespace {
+
+const char* mesh_file_expected =
+    "an HDF5 muscle mesh as docs/meshes.md describes (scripts/make_mesh writes one)";
+
+// geometry.shape: file: the header sets the fiber grid and the length; fiber keys the scenario
+// gives must agree with it.
+void read_file_header(const ScenarioView& s, MeshParameters& p) {
+  const std::string path = s.string("geometry.file");
+  if (path.empty())
+    s.fail("geometry.file", "geometry.shape is file but no file is given", "the path of a mesh file");
+  try {
+    p.file = MeshFileHeader::read(path);
+  } catch (const MeshFileError& e) {
+    s.fail("geometry.file", path + ": " + e.what(), mesh_file_expected);
+  }
+  p.file_location = s.location("geometry.file");
+  const std::array<std::pair<const char*, std::int64_t>, 3> counts{
+      {{"fibers.count_x", p.file.fibers_x},
+       {"fibers.count_y", p.file.fibers_y},
+       {"fibers.elements", p.file.fiber_nodes - 1}}};
+  for (const auto& [key, value] : counts) {
+    if (s.given(key) && s.integer(key) != value) {
+      s.fail(key,
+             fmt::format("{} disagrees with the mesh file {}, which has {}", s.integer(key), path, value),
+             fmt::format("{} (or leave the key out)", value));
+    }
+    if (value > std::numeric_limits<int>::max())
+      s.fail("geometry.file", path + ": fiber grid too large", "fewer fibers");
+  }
+  p.fibers_x = static_cast<int>(p.file.fibers_x);
+  p.fibers_y = static_cast<int>(p.file.fibers_y);
+  p.fiber_elements = static_cast<int>(p.file.fiber_nodes - 1);
+  p.geometry.length = p.file.length;
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------- parameters
 
 void MeshParameters::declare(ParameterRegistry& r) {
-  r.choice("geometry.shape", {"cuboid", "spindle"}, "cuboid",
-           "Muscle shape: a cuboid, or a fusiform spindle with a circular cross-section.");
+  r.choice("geometry.shape", {"cuboid", "spindle", "file"}, "cuboid",
+           "Muscle shape: a cuboid, a fusiform spindle with a circular cross-section, or a mesh file "
+           "(geometry.file, docs/meshes.md).");
+  r.string("geometry.file", std::string(""),
+           "Mesh file for geometry.shape: file (HDF5, docs/meshes.md; scripts/make_mesh writes them), "
+           "relative to the working directory. It sets the fiber counts and the length.");
+  r.real("geometry.bend", Dimension::length, 0.0, Range::at_least(0.0),
+         "Spindle: amplitude of the S-shaped bend of the centre line, x_c(z) = bend sin(2 pi z / length).");
   r.real("geometry.length", Dimension::length, 14.8, Range::positive(), "Muscle length along the fibers.");
   r.real("geometry.width", Dimension::length, 1.0, Range::positive(), "Cuboid extent in x.");
   r.real("geometry.height", Dimension::length, 1.0, Range::positive(), "Cuboid extent in y.");
@@ -20,18 +69,20 @@ void MeshParameters::declare(ParameterRegistry& r) {
          "Spindle radius at mid-length (the belly).");
   r.real("geometry.radius_end", Dimension::length, 0.5, Range::positive(),
          "Spindle radius at the two fiber ends (tendons).");
-  r.integer("fibers.count_x", 7, Range::at_least(2),
-            "Fibers across the muscle in x; must be stride_across * Ex + 1.");
-  r.integer("fibers.count_y", 7, Range::at_least(2),
-            "Fibers across the muscle in y; must be stride_across * Ey + 1.");
+  r.integer("fibers.count_x", 7, Range::at_least(1),
+            "Fibers across the muscle in x; must be stride_across * Ex + 1, or 1 (one fiber along the middle "
+            "of a single 3D element across).");
+  r.integer("fibers.count_y", 7, Range::at_least(1),
+            "Fibers across the muscle in y; must be stride_across * Ey + 1, or 1 (as count_x).");
   r.integer("fibers.elements", 1479, Range::at_least(1),
             "1D elements per fiber (nodes - 1); must be a multiple of volume.stride_along.");
   r.integer("volume.stride_across", 3, Range::at_least(1),
             "Fiber spacings per 3D element edge across the fibers (paper: 3).");
   r.integer("volume.stride_along", 3, Range::at_least(1),
             "Fiber elements per 3D element along the fibers (paper: 3).");
-  r.records("tissue.layers",
-            "Passive layers around the muscle in x and y, inside out (e.g. fat, then skin); none by default.");
+  r.records(
+      "tissue.layers",
+      "Passive layers around the muscle in x and y, inside out (e.g. fat, then skin); none by default.");
   r.string("tissue.layers[].name", std::nullopt, "Name of the layer (e.g. fat, skin).");
   r.real("tissue.layers[].thickness", Dimension::length, std::nullopt, Range::positive(),
          "Thickness of the layer.");
@@ -48,35 +99,52 @@ void MeshParameters::declare(ParameterRegistry& r) {
 
 MeshParameters MeshParameters::from(const ScenarioView& s) {
   MeshParameters p;
-  p.geometry.shape = s.string("geometry.shape") == "spindle" ? Shape::spindle : Shape::cuboid;
+  const std::string shape = s.string("geometry.shape");
+  p.geometry.shape = shape == "spindle" ? Shape::spindle : shape == "file" ? Shape::file : Shape::cuboid;
   p.geometry.length = s.real("geometry.length");
   p.geometry.width = s.real("geometry.width");
   p.geometry.height = s.real("geometry.height");
   p.geometry.radius_max = s.real("geometry.radius_max");
   p.geometry.radius_end = s.real("geometry.radius_end");
+  p.geometry.bend = s.real("geometry.bend");
   p.fibers_x = static_cast<int>(s.integer("fibers.count_x"));
   p.fibers_y = static_cast<int>(s.integer("fibers.count_y"));
   p.fiber_elements = static_cast<int>(s.integer("fibers.elements"));
   p.stride_across = static_cast<int>(s.integer("volume.stride_across"));
   p.stride_along = static_cast<int>(s.integer("volume.stride_along"));
+  if (p.geometry.shape == Shape::file) read_file_header(s, p);
   for (const char* key : {"fibers.count_x", "fibers.count_y"}) {
-    const long n = s.integer(key);
-    if ((n - 1) % p.stride_across != 0) {
+    const long n = key[13] == 'x' ? p.fibers_x : p.fibers_y;
+    if (n != 1 && (n - 1) % p.stride_across != 0) {
       const long lo = (n - 1) / p.stride_across * p.stride_across + 1;
-      s.fail(key, std::to_string(n) + " fibers do not fill whole 3D elements of " +
-                      std::to_string(p.stride_across) + " fiber spacings",
+      s.fail(key,
+             std::to_string(n) + " fibers do not fill whole 3D elements of " +
+                 std::to_string(p.stride_across) + " fiber spacings",
              "volume.stride_across * E + 1, e.g. " + std::to_string(std::max(lo, 1L + p.stride_across)) +
                  " or " + std::to_string(lo + p.stride_across));
     }
   }
   if (p.fiber_elements % p.stride_along != 0) {
     s.fail("fibers.elements",
-           std::to_string(p.fiber_elements) + " is not a multiple of volume.stride_along = " +
-               std::to_string(p.stride_along),
+           std::to_string(p.fiber_elements) +
+               " is not a multiple of volume.stride_along = " + std::to_string(p.stride_along),
            "a multiple of " + std::to_string(p.stride_along));
   }
   if (p.geometry.shape == Shape::spindle && p.geometry.radius_end > p.geometry.radius_max) {
     s.fail("geometry.radius_end", "the end radius exceeds the belly radius", "<= geometry.radius_max");
+  }
+  if (p.geometry.shape == Shape::spindle && p.geometry.bend > 0.25 * p.geometry.length) {
+    s.fail("geometry.bend", "the S-bend is steeper than the fibers can follow in this model",
+           "at most a quarter of geometry.length");
+  }
+  const MeshSizes m = MeshSizes::of(p);
+  for (const auto& [nodes, what] :
+       {std::pair{m.fiber_grid_nodes(), "fiber grid"}, {m.volume_nodes(), "3D mesh"}}) {
+    if (nodes > static_cast<std::int64_t>(PETSC_MAX_INT)) {
+      s.fail("fibers.count_x",
+             fmt::format("the {} has {} nodes, more than this build's PETSc indices hold", what, nodes),
+             fmt::format("at most {} nodes (or a PETSc built with 64-bit indices)", PETSC_MAX_INT));
+    }
   }
   for (const auto& layer : s.records("tissue.layers")) {
     p.layers.push_back({layer.string("name"), layer.real("thickness"),
@@ -86,7 +154,9 @@ MeshParameters MeshParameters::from(const ScenarioView& s) {
                  static_cast<int>(s.integer("parallel.pz"))};
   const int given = (p.requested.px > 0) + (p.requested.py > 0) + (p.requested.pz > 0);
   if (given != 0 && given != 3) {
-    s.fail(given && p.requested.px == 0 ? "parallel.px" : p.requested.py == 0 ? "parallel.py" : "parallel.pz",
+    s.fail(given && p.requested.px == 0 ? "parallel.px"
+           : p.requested.py == 0        ? "parallel.py"
+                                        : "parallel.pz",
            "give all of parallel.px, py and pz, or none", "three positive integers, or all 0");
   }
   p.ranks_per_node = static_cast<int>(s.integer("parallel.ranks_per_node"));
@@ -100,8 +170,8 @@ MeshSizes MeshSizes::of(const MeshParameters& p) {
   m.fibers_x = p.fibers_x;
   m.fibers_y = p.fibers_y;
   m.fiber_nodes = p.fiber_elements + 1;
-  m.elements_x = (p.fibers_x - 1) / p.stride_across;
-  m.elements_y = (p.fibers_y - 1) / p.stride_across;
+  m.elements_x = p.fibers_x == 1 ? 1 : (p.fibers_x - 1) / p.stride_across;
+  m.elements_y = p.fibers_y == 1 ? 1 : (p.fibers_y - 1) / p.stride_across;
   m.elements_z = p.fiber_elements / p.stride_along;
   m.layer_elements = 0;
   for (const auto& l : p.layers) m.layer_elements += l.elements;
@@ -117,17 +187,21 @@ namespace {
 // The fibers are split evenly (the 0D/1D work is most of the run); a part owns the 3D muscle
 // nodes that coincide with its fibers' mesh lines (a with s a in [f0, f1)), so every fiber
 // node's 3D element has its nodes owned or one ghost away. Layer nodes go to the edge parts.
-std::array<PetscInt, 4> axis_ownership(PetscInt fibers, PetscInt stride, PetscInt layers, int p, int r) {
+// The last part owns the last muscle node (with one fiber across, both nodes of the one element).
+std::array<PetscInt, 4> axis_ownership(PetscInt fibers, PetscInt stride, PetscInt elements, PetscInt layers,
+                                       int p, int r) {
   const auto [f0, fn] = even_part(static_cast<int>(fibers), p, r);
   const PetscInt c0 = (f0 + stride - 1) / stride;
-  const PetscInt c1 = (f0 + fn + stride - 1) / stride;
+  const PetscInt c1 = r == p - 1 ? elements + 1 : (f0 + fn + stride - 1) / stride;
   const PetscInt v0 = c0 + (r == 0 ? 0 : layers);
   const PetscInt vn = (c1 - c0) + (r == 0 ? layers : 0) + (r == p - 1 ? layers : 0);
   return {f0, fn, v0, vn};
 }
 
 // Parts along an axis such that each holds at least one 3D node: at least `stride` fibers each.
-int max_parts(PetscInt fibers, PetscInt stride) { return static_cast<int>(std::max<PetscInt>(1, fibers / stride)); }
+int max_parts(PetscInt fibers, PetscInt stride) {
+  return static_cast<int>(std::max<PetscInt>(1, fibers / stride));
+}
 
 }  // namespace
 
@@ -160,27 +234,53 @@ Decomposition MuscleMesh::plan(const MeshParameters& p, int ranks, int ranks_per
     return d;
   }
   return Decomposition::choose(ranks, ranks_per_node, max_parts(m.fibers_x, p.stride_across),
-                               max_parts(m.fibers_y, p.stride_across), max_parts(m.fiber_nodes, p.stride_along));
+                               max_parts(m.fibers_y, p.stride_across),
+                               max_parts(m.fiber_nodes, p.stride_along));
 }
 
 std::array<GridBox, 2> MuscleMesh::boxes(const MeshParameters& p, const Decomposition& d, int ix, int iy,
                                          int iz) {
   const MeshSizes m = MeshSizes::of(p);
-  const auto x = axis_ownership(m.fibers_x, p.stride_across, m.layer_elements, d.px, ix);
-  const auto y = axis_ownership(m.fibers_y, p.stride_across, m.layer_elements, d.py, iy);
-  const auto z = axis_ownership(m.fiber_nodes, p.stride_along, 0, d.pz, iz);
+  const auto x = axis_ownership(m.fibers_x, p.stride_across, m.elements_x, m.layer_elements, d.px, ix);
+  const auto y = axis_ownership(m.fibers_y, p.stride_across, m.elements_y, m.layer_elements, d.py, iy);
+  const auto z = axis_ownership(m.fiber_nodes, p.stride_along, m.elements_z, 0, d.pz, iz);
   return {GridBox{x[0], y[0], z[0], x[1], y[1], z[1]}, GridBox{x[2], y[2], z[2], x[3], y[3], z[3]}};
 }
 
 // ---------------------------------------------------------------- construction
 
+namespace {
+
+Decomposition plan_for(const MeshParameters& p, MPI_Comm comm) {
+  int ranks = 0;
+  MPI_Comm_size(comm, &ranks);
+  return MuscleMesh::plan(p, ranks, p.ranks_per_node > 0 ? p.ranks_per_node : ranks_per_node(comm));
+}
+
+}  // namespace
+
+void MuscleMesh::validate(const MeshParameters& p, MPI_Comm comm) {
+  if (p.geometry.shape != Shape::file) return;
+  try {
+    check_mesh_file(p.file, comm);
+  } catch (const MeshFileError& e) {
+    throw InputError(p.file_location, "geometry.file", p.file.path + ": " + e.what(), mesh_file_expected);
+  }
+}
+
 MuscleMesh::MuscleMesh(const MeshParameters& parameters, MPI_Comm comm)
-    : parameters_(parameters), sizes_(MeshSizes::of(parameters)), geometry_(parameters.geometry) {
+    : MuscleMesh(parameters, plan_for(parameters, comm), comm) {}
+
+MuscleMesh::MuscleMesh(const MeshParameters& parameters, const Decomposition& decomposition, MPI_Comm comm)
+    : parameters_(parameters),
+      sizes_(MeshSizes::of(parameters)),
+      geometry_(parameters.geometry),
+      decomposition_(decomposition) {
   int ranks = 0, rank = 0;
   MPI_Comm_size(comm, &ranks);
   MPI_Comm_rank(comm, &rank);
-  const int per_node = parameters.ranks_per_node > 0 ? parameters.ranks_per_node : ranks_per_node(comm);
-  decomposition_ = plan(parameters, ranks, per_node);
+  MUSCLE_EMG_VERIFY(decomposition.ranks() == ranks,
+                    "MuscleMesh: the decomposition is for another rank count");
   const Decomposition& d = decomposition_;
 
   // PETSc numbers DMDA parts x fastest, z slowest, which would spread the pz ranks of a fiber
@@ -208,20 +308,99 @@ MuscleMesh::MuscleMesh(const MeshParameters& parameters, MPI_Comm comm)
     vlz[r] = b[1].nz;
   }
   const MeshSizes& m = sizes_;
-  MUSCLE_EMG_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE,
-                                DMDA_STENCIL_STAR, m.fibers_x, m.fibers_y, m.fiber_nodes, d.px, d.py, d.pz, 1,
-                                1, flx.data(), fly.data(), flz.data(), fiber_dm_.out()));
+  MUSCLE_EMG_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_STAR,
+                                m.fibers_x, m.fibers_y, m.fiber_nodes, d.px, d.py, d.pz, 1, 1, flx.data(),
+                                fly.data(), flz.data(), fiber_dm_.out()));
   MUSCLE_EMG_PETSC(DMSetUp(fiber_dm_));
-  MUSCLE_EMG_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE,
-                                DMDA_STENCIL_BOX, m.volume_x, m.volume_y, m.volume_z, d.px, d.py, d.pz, 1, 1,
-                                vlx.data(), vly.data(), vlz.data(), volume_dm_.out()));
+  MUSCLE_EMG_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX,
+                                m.volume_x, m.volume_y, m.volume_z, d.px, d.py, d.pz, 1, 1, vlx.data(),
+                                vly.data(), vlz.data(), volume_dm_.out()));
   MUSCLE_EMG_PETSC(DMSetUp(volume_dm_));
 
-  for (auto [dm, box] : {std::pair{fiber_dm_.get(), &fiber_box_}, std::pair{volume_dm_.get(), &volume_box_}}) {
+  for (auto [dm, box] :
+       {std::pair{fiber_dm_.get(), &fiber_box_}, std::pair{volume_dm_.get(), &volume_box_}}) {
     MUSCLE_EMG_PETSC(DMDAGetCorners(dm, &box->xs, &box->ys, &box->zs, &box->nx, &box->ny, &box->nz));
   }
+  if (parameters_.geometry.shape == Shape::file) read_file_columns();
   set_fiber_coordinates();
   set_volume_coordinates();
+}
+
+void MuscleMesh::read_file_columns() {
+  const double start = MPI_Wtime();
+  const MeshFileHeader& h = parameters_.file;
+  // The grid cells of the owned fiber columns, one 3D element (s fibers) wider on each side for
+  // the layers' outward directions, over the whole length (every k of an owned column).
+  std::array<std::int64_t, 3> lo{0, 0, 0}, n{0, 0, h.grid[2]};
+  const std::array<std::int64_t, 2> first{fiber_box_.xs, fiber_box_.ys}, count{fiber_box_.nx, fiber_box_.ny};
+  const std::array<std::int64_t, 2> fibers{sizes_.fibers_x, sizes_.fibers_y};
+  for (int a = 0; a < 2; ++a) {
+    const std::int64_t s = parameters_.stride_across;
+    const std::int64_t f0 = std::max<std::int64_t>(first[a] - s, 0);
+    const std::int64_t f1 = std::min<std::int64_t>(first[a] + count[a] - 1 + s, fibers[a] - 1);
+    lo[a] = grid_cell(h, a, f0).first;
+    n[a] = std::min(grid_cell(h, a, f1).first + 2, h.grid[a]) - lo[a];
+  }
+  if (fiber_box_.count() == 0) n = {0, 0, 0};
+  try {
+    columns_ = read_geometry_block(h, lo, n, comm_);
+  } catch (const MeshFileError& e) {
+    throw InputError(parameters_.file_location, "geometry.file", h.path + ": " + e.what(),
+                     mesh_file_expected);
+  }
+  read_seconds_ = MPI_Wtime() - start;
+}
+
+Point3 MuscleMesh::fiber_point(PetscInt i, PetscInt j, PetscInt k) const {
+  if (parameters_.geometry.shape == Shape::file)
+    return interpolate_fiber_node(parameters_.file, columns_, i, j, k);
+  auto logical = [](PetscInt a, std::int64_t n) {
+    return n == 1 ? 0.0 : -1.0 + 2.0 * static_cast<double>(a) / static_cast<double>(n - 1);
+  };
+  const double hz = parameters_.geometry.length / static_cast<double>(sizes_.fiber_nodes - 1);
+  return geometry_.muscle_point(logical(i, sizes_.fibers_x), logical(j, sizes_.fibers_y), hz * k);
+}
+
+// A 3D node of a mesh file's muscle: muscle nodes are fiber nodes (s a, s b, s_z c); with one
+// fiber across an axis, the element's two nodes lie geometry.width (height) / 2 to each side.
+// A layer node is its surface node pushed out by the depths along the outward directions in x
+// and y (the grid line's direction into the surface, in the cross-section plane).
+Point3 MuscleMesh::file_volume_point(PetscInt a, PetscInt b, PetscInt c) const {
+  const PetscInt L = sizes_.layer_elements, s = parameters_.stride_across;
+  const std::array<std::int64_t, 2> E{sizes_.elements_x, sizes_.elements_y};
+  const std::array<std::int64_t, 2> fibers{sizes_.fibers_x, sizes_.fibers_y};
+  const std::array<double, 2> half{0.5 * parameters_.geometry.width, 0.5 * parameters_.geometry.height};
+  const std::array<PetscInt, 2> node{a, b};
+  std::array<PetscInt, 2> muscle{}, fiber{};
+  std::array<double, 2> depth{};
+  for (int d = 0; d < 2; ++d) {
+    muscle[d] = std::clamp<PetscInt>(node[d] - L, 0, E[d]);
+    fiber[d] = fibers[d] == 1 ? 0 : s * muscle[d];
+    depth[d] = volume_axis(node[d], E[d])[2];
+  }
+  const PetscInt k = parameters_.stride_along * c;
+  Point3 p = fiber_point(fiber[0], fiber[1], k);
+  for (int d = 0; d < 2; ++d) {
+    const double side = muscle[d] == 0 ? -1.0 : 1.0;
+    if (fibers[d] == 1) p[d] += side * half[d];
+  }
+  for (int d = 0; d < 2; ++d) {
+    if (depth[d] == 0.0) continue;
+    const double side = muscle[d] == 0 ? -1.0 : 1.0;
+    std::array<double, 2> out{0.0, 0.0};
+    out[d] = side;
+    if (fibers[d] > 1) {
+      std::array<PetscInt, 2> inner = fiber;
+      inner[d] -= static_cast<PetscInt>(side) * s;
+      const Point3 q = fiber_point(inner[0], inner[1], k);
+      const Point3 e = fiber_point(fiber[0], fiber[1], k);
+      const double norm = std::hypot(e[0] - q[0], e[1] - q[1]);
+      if (norm > 0) out = {(e[0] - q[0]) / norm, (e[1] - q[1]) / norm};
+    }
+    p[0] += depth[d] * out[0];
+    p[1] += depth[d] * out[1];
+  }
+  return p;
 }
 
 MuscleMesh::~MuscleMesh() {
@@ -265,17 +444,19 @@ int MuscleMesh::element_tissue(PetscInt ex, PetscInt ey) const {
   return static_cast<int>(parameters_.layers.size());
 }
 
-void MuscleMesh::locate_fiber_node(PetscInt i, PetscInt j, PetscInt k, PetscInt element[3], double ref[3]) const {
+void MuscleMesh::locate_fiber_node(PetscInt i, PetscInt j, PetscInt k, PetscInt element[3],
+                                   double ref[3]) const {
   const PetscInt s = parameters_.stride_across;
   const PetscInt sz = parameters_.stride_along;
-  const PetscInt ex = std::min(i / s, sizes_.elements_x - 1);
-  const PetscInt ey = std::min(j / s, sizes_.elements_y - 1);
-  const PetscInt ez = std::min(k / sz, sizes_.elements_z - 1);
+  const PetscInt ex = std::min<PetscInt>(i / s, sizes_.elements_x - 1);
+  const PetscInt ey = std::min<PetscInt>(j / s, sizes_.elements_y - 1);
+  const PetscInt ez = std::min<PetscInt>(k / sz, sizes_.elements_z - 1);
   element[0] = ex + sizes_.layer_elements;
   element[1] = ey + sizes_.layer_elements;
   element[2] = ez;
-  ref[0] = static_cast<double>(i - s * ex) / s;
-  ref[1] = static_cast<double>(j - s * ey) / s;
+  // One fiber across an axis runs along the middle of its one element.
+  ref[0] = sizes_.fibers_x == 1 ? 0.5 : static_cast<double>(i - s * ex) / s;
+  ref[1] = sizes_.fibers_y == 1 ? 0.5 : static_cast<double>(j - s * ey) / s;
   ref[2] = static_cast<double>(k - sz * ez) / sz;
 }
 
@@ -299,15 +480,15 @@ void set_dmda_coordinates(DM dm, const std::function<Point3(PetscInt, PetscInt, 
 }
 
 void MuscleMesh::set_fiber_coordinates() {
-  const double hx = 2.0 / static_cast<double>(sizes_.fibers_x - 1);
-  const double hy = 2.0 / static_cast<double>(sizes_.fibers_y - 1);
-  const double hz = parameters_.geometry.length / static_cast<double>(sizes_.fiber_nodes - 1);
-  set_dmda_coordinates(fiber_dm_, [&](PetscInt i, PetscInt j, PetscInt k) {
-    return geometry_.muscle_point(-1.0 + hx * i, -1.0 + hy * j, hz * k);
-  });
+  set_dmda_coordinates(fiber_dm_, [&](PetscInt i, PetscInt j, PetscInt k) { return fiber_point(i, j, k); });
 }
 
 void MuscleMesh::set_volume_coordinates() {
+  if (parameters_.geometry.shape == Shape::file) {
+    set_dmda_coordinates(volume_dm_,
+                         [&](PetscInt i, PetscInt j, PetscInt k) { return file_volume_point(i, j, k); });
+    return;
+  }
   const double hz = parameters_.geometry.length / static_cast<double>(sizes_.elements_z);
   set_dmda_coordinates(volume_dm_, [&](PetscInt i, PetscInt j, PetscInt k) {
     const auto ax = volume_axis(i, sizes_.elements_x);

@@ -73,6 +73,7 @@ class Simulation {
   MotorUnitParameters motor_parameters_;
   int ranks_ = 1;
   Decomposition decomposition_;
+  double mesh_check_seconds_ = 0.0;  // MuscleMesh::validate in the constructor [s]
 };
 
 }  // namespace muscle_emg

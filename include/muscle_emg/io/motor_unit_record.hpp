@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "muscle_emg/mesh/geometry.hpp"
+#include "muscle_emg/mesh/muscle_mesh.hpp"
 #include "muscle_emg/motor/motor_units.hpp"
 
 namespace muscle_emg {
@@ -16,8 +16,9 @@ namespace muscle_emg {
 /// Collective on `comm`. Writes `path` (truncating it): per fiber (written by the owners of the
 /// k = 0 slice, each its own hyperslab) the MU, the junction node and its position; per MU the
 /// table (shares, fiber counts, thresholds, peak rates, territories); the firing times as a
-/// flat array with offsets. `geometry` maps logical coordinates to positions [cm].
-void write_motor_units_h5(const std::string& path, const MotorUnits& units, const Geometry& geometry,
+/// flat array with offsets. Positions [cm] are `mesh`'s (a territory centre of a mesh file's
+/// muscle: the fiber nearest to it, at mid-length).
+void write_motor_units_h5(const std::string& path, const MotorUnits& units, const MuscleMesh& mesh,
                           MPI_Comm comm);
 
 /// Collective on `comm` (rank 0 writes): every firing as a line `mu,time_ms` (MU 0-based,

@@ -9,6 +9,10 @@
 ///   - spindle (fusiform, like a biceps belly): a circular cross-section of radius
 ///     R(z) = R_end + (R_max - R_end) sin(pi z / L); the square maps to the disc by
 ///     (u, v) = (X sqrt(1 - Y^2/2), Y sqrt(1 - X^2/2)). Layers are rings of radius R(z) + t.
+///     An S-shaped bend moves every cross-section sideways: its centre is at
+///     x_c(z) = b sin(2 pi z / L) (b = `bend`; 0 is straight), so the fibers curve.
+///   - file: the positions come from a mesh file (mesh_file.hpp); muscle_point() is not
+///     available (there is no formula), the mesh's DM coordinates are the geometry.
 
 #include <array>
 
@@ -16,7 +20,7 @@ namespace muscle_emg {
 
 using Point3 = std::array<double, 3>;
 
-enum class Shape { cuboid, spindle };
+enum class Shape { cuboid, spindle, file };
 
 struct GeometryParameters {
   Shape shape = Shape::cuboid;
@@ -25,6 +29,7 @@ struct GeometryParameters {
   double height = 0.2;      ///< cuboid extent in y [cm]
   double radius_max = 0.5;  ///< spindle belly radius [cm]
   double radius_end = 0.2;  ///< spindle radius at the fiber ends [cm]
+  double bend = 0.0;        ///< spindle: amplitude of the centre line's S-bend in x [cm]
 };
 
 class Geometry {
@@ -42,6 +47,8 @@ class Geometry {
 
   /// Spindle radius R(z) [cm] (cuboid: half the larger width).
   double radius(double z) const;
+  /// x of the cross-section's centre at z [cm] (the spindle's bend; 0 otherwise).
+  double centre_x(double z) const;
   const GeometryParameters& parameters() const { return p_; }
 
  private:

@@ -24,6 +24,8 @@
 
 #include "muscle_emg/mesh/decomposition.hpp"
 #include "muscle_emg/mesh/geometry.hpp"
+#include "muscle_emg/mesh/mesh_file.hpp"
+#include "muscle_emg/util/error.hpp"
 #include "muscle_emg/util/petsc.hpp"
 
 namespace muscle_emg {
@@ -41,13 +43,15 @@ struct TissueLayer {
 
 struct MeshParameters {
   GeometryParameters geometry;
-  int fibers_x = 7, fibers_y = 7;  ///< fibers across the muscle
-  int fiber_elements = 48;         ///< 1D elements per fiber (Nz - 1)
-  int stride_across = 3;           ///< fibers per 3D element edge across (s)
-  int stride_along = 3;            ///< fiber elements per 3D element along (s_z)
-  std::vector<TissueLayer> layers;  ///< inside out
+  int fibers_x = 7, fibers_y = 7;    ///< fibers across the muscle
+  int fiber_elements = 48;           ///< 1D elements per fiber (Nz - 1)
+  int stride_across = 3;             ///< fibers per 3D element edge across (s)
+  int stride_along = 3;              ///< fiber elements per 3D element along (s_z)
+  std::vector<TissueLayer> layers;   ///< inside out
   Decomposition requested{0, 0, 0};  ///< 0 = choose automatically
   int ranks_per_node = 0;            ///< 0 = detect from the MPI shared-memory split
+  MeshFileHeader file;               ///< geometry.shape: file: the mesh file's header
+  SourceLocation file_location;      ///< where the scenario names the file (for errors)
 
   static void declare(ParameterRegistry& registry);
   static MeshParameters from(const ScenarioView& scenario);
@@ -60,14 +64,17 @@ struct GridBox {
   PetscInt count() const { return nx * ny * nz; }
 };
 
-/// Global sizes, computable without creating any PETSc object (for --dry-run --ranks N).
+/// Global sizes, computable without creating any PETSc object (for --dry-run --ranks N), in
+/// 64 bits whatever PETSc's index width (a grid too large for PETSc is refused by
+/// MeshParameters::from). An axis with one fiber has one 3D element across the muscle, the
+/// fiber along its middle.
 struct MeshSizes {
-  PetscInt fibers_x, fibers_y, fiber_nodes;       ///< fiber grid: Fx, Fy, Nz
-  PetscInt elements_x, elements_y, elements_z;    ///< 3D muscle elements Ex, Ey, Ez
-  PetscInt layer_elements;                        ///< L, on each side in x and y
-  PetscInt volume_x, volume_y, volume_z;          ///< 3D nodes Vx, Vy, Vz
-  PetscInt fiber_grid_nodes() const { return fibers_x * fibers_y * fiber_nodes; }
-  PetscInt volume_nodes() const { return volume_x * volume_y * volume_z; }
+  std::int64_t fibers_x, fibers_y, fiber_nodes;     ///< fiber grid: Fx, Fy, Nz
+  std::int64_t elements_x, elements_y, elements_z;  ///< 3D muscle elements Ex, Ey, Ez
+  std::int64_t layer_elements;                      ///< L, on each side in x and y
+  std::int64_t volume_x, volume_y, volume_z;        ///< 3D nodes Vx, Vy, Vz
+  std::int64_t fiber_grid_nodes() const { return fibers_x * fibers_y * fiber_nodes; }
+  std::int64_t volume_nodes() const { return volume_x * volume_y * volume_z; }
   static MeshSizes of(const MeshParameters& p);
 };
 
@@ -81,7 +88,10 @@ int ranks_per_node(MPI_Comm comm);
 class MuscleMesh {
  public:
   /// Collective on `comm`. Builds both DMDAs with their coordinates, on a renumbered copy of
-  /// `comm` (see comm()).
+  /// `comm` (see comm()), split as `decomposition` (plan() of the ranks of `comm`). A mesh file
+  /// (geometry.shape: file) is read here, each rank its own hyperslab (see read_seconds()).
+  MuscleMesh(const MeshParameters& parameters, const Decomposition& decomposition, MPI_Comm comm);
+  /// Collective. As above, planning the decomposition for the ranks of `comm` itself.
   MuscleMesh(const MeshParameters& parameters, MPI_Comm comm);
   ~MuscleMesh();
   MuscleMesh(const MuscleMesh&) = delete;
@@ -89,6 +99,9 @@ class MuscleMesh {
 
   /// The decomposition `p` would get on `ranks` ranks (no PETSc objects; for --dry-run).
   static Decomposition plan(const MeshParameters& p, int ranks, int ranks_per_node);
+  /// Collective. Checks what can be checked of the mesh before the run writes anything: a mesh
+  /// file's contents (check_mesh_file). Throws a located InputError. Nothing for built-in shapes.
+  static void validate(const MeshParameters& p, MPI_Comm comm);
   /// Owned boxes of rank (ix, iy, iz) of decomposition `d`: {fiber box, 3D box}.
   static std::array<GridBox, 2> boxes(const MeshParameters& p, const Decomposition& d, int ix, int iy,
                                       int iz);
@@ -101,6 +114,12 @@ class MuscleMesh {
   const Decomposition& decomposition() const { return decomposition_; }
   const Geometry& geometry() const { return geometry_; }
   const MeshParameters& parameters() const { return parameters_; }
+  /// Wall time of reading the mesh file on this rank [s] (0 for built-in shapes).
+  double read_seconds() const { return read_seconds_; }
+
+  /// Position [cm] of fiber node (i, j, k) for any k of an owned fiber column (i, j in the
+  /// owned fiber box; not collective).
+  Point3 fiber_point(PetscInt i, PetscInt j, PetscInt k) const;
 
   DM fiber_dm() const { return fiber_dm_; }
   DM volume_dm() const { return volume_dm_; }
@@ -122,6 +141,8 @@ class MuscleMesh {
  private:
   void set_fiber_coordinates();
   void set_volume_coordinates();
+  void read_file_columns();
+  Point3 file_volume_point(PetscInt a, PetscInt b, PetscInt c) const;
 
   MPI_Comm comm_ = MPI_COMM_NULL;
   MeshParameters parameters_;
@@ -132,6 +153,8 @@ class MuscleMesh {
   PetscDm volume_dm_;
   GridBox fiber_box_;
   GridBox volume_box_;
+  GeometryBlock columns_;  ///< mesh file: the grid of the owned fiber columns (with margins)
+  double read_seconds_ = 0.0;
 };
 
 }  // namespace muscle_emg

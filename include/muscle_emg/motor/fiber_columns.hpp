@@ -28,16 +28,20 @@ struct FiberColumns {
   /// sums over these ranks count every fiber once.
   bool owns_first_slice() const { return box.count() > 0 && box.zs == 0; }
   bool owns_node(PetscInt k) const { return k >= box.zs && k < box.zs + box.nz; }
-  /// Logical cross-section coordinates (X, Y) in [-1, 1]^2 of fiber (i, j).
+  /// Logical cross-section coordinates (X, Y) in [-1, 1]^2 of fiber (i, j) (0 across an axis
+  /// with one fiber).
   std::array<double, 2> logical_position(PetscInt i, PetscInt j) const {
-    return {-1.0 + 2.0 * static_cast<double>(i) / static_cast<double>(fibers_x - 1),
-            -1.0 + 2.0 * static_cast<double>(j) / static_cast<double>(fibers_y - 1)};
+    auto logical = [](PetscInt a, PetscInt n) {
+      return n == 1 ? 0.0 : -1.0 + 2.0 * static_cast<double>(a) / static_cast<double>(n - 1);
+    };
+    return {logical(i, fibers_x), logical(j, fibers_y)};
   }
 };
 
 inline FiberColumns FiberColumns::of(const MuscleMesh& mesh) {
   const MeshSizes& s = mesh.sizes();
-  return {s.fibers_x, s.fibers_y, s.fiber_nodes, mesh.fiber_box()};
+  return {static_cast<PetscInt>(s.fibers_x), static_cast<PetscInt>(s.fibers_y),
+          static_cast<PetscInt>(s.fiber_nodes), mesh.fiber_box()};
 }
 
 }  // namespace muscle_emg

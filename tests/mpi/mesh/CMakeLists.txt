@@ -1,2 +1,3 @@
 set(MUSCLE_EMG_EXTRA_RANKS 3 4)
 muscle_emg_mpi_test(test_muscle_mesh_mpi test_muscle_mesh_mpi.cpp)
+muscle_emg_mpi_test(test_mesh_file_mpi test_mesh_file_mpi.cpp)

@@ -46,7 +46,9 @@ MotorUnitParameters motor_parameters() {
 
 FiberColumns whole(const MeshParameters& m) {
   const MeshSizes s = MeshSizes::of(m);
-  return {s.fibers_x, s.fibers_y, s.fiber_nodes, GridBox{0, 0, 0, s.fibers_x, s.fibers_y, s.fiber_nodes}};
+  const auto fx = static_cast<PetscInt>(s.fibers_x), fy = static_cast<PetscInt>(s.fibers_y),
+             nz = static_cast<PetscInt>(s.fiber_nodes);
+  return {fx, fy, nz, GridBox{0, 0, 0, fx, fy, nz}};
 }
 
 std::vector<Decomposition> decompositions() {
@@ -118,7 +120,7 @@ TEST_CASE("motor_units.h5 holds the MU of each fiber in natural order and the fi
       std::string(MUSCLE_EMG_BINARY_DIR) + "/test_output/motor_np" + std::to_string(test::ranks());
   if (rank() == 0) std::filesystem::create_directories(dir);
   MPI_Barrier(PETSC_COMM_WORLD);
-  write_motor_units_h5(dir + "/motor_units.h5", units, mesh.geometry(), PETSC_COMM_WORLD);
+  write_motor_units_h5(dir + "/motor_units.h5", units, mesh, PETSC_COMM_WORLD);
   write_firings_csv(dir + "/firings.csv", units.firing_times(), PETSC_COMM_WORLD);
 
   // Rank 0 reads the files back; failures are counted (no REQUIRE: the other rank waits in the sum).
