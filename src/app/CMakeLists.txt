@@ -5,3 +5,6 @@ target_sources(muscle_emg_core PRIVATE
   emg_phase.cpp
   job_estimate.cpp
   simulation.cpp)
+# The dry-run's run-time estimate reads the calibration that bench/scaling writes in the source tree.
+set_source_files_properties(job_estimate.cpp TARGET_DIRECTORY muscle_emg_core PROPERTIES
+  COMPILE_DEFINITIONS MUSCLE_EMG_CALIBRATION_FILE="${CMAKE_SOURCE_DIR}/bench/scaling/calibration.json")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <numeric>
 
@@ -21,9 +22,15 @@ const char* mesh_file_expected =
 // geometry.shape: file: the header sets the fiber grid and the length; fiber keys the scenario
 // gives must agree with it.
 void read_file_header(const ScenarioView& s, MeshParameters& p) {
-  const std::string path = s.string("geometry.file");
+  std::string path = s.string("geometry.file");
   if (path.empty())
     s.fail("geometry.file", "geometry.shape is file but no file is given", "the path of a mesh file");
+  // A relative path is the scenario file's directory's first, then the working directory's.
+  const SourceLocation where = s.location("geometry.file");
+  if (std::filesystem::path(path).is_relative() && std::filesystem::is_regular_file(where.file)) {
+    const std::filesystem::path beside = std::filesystem::path(where.file).parent_path() / path;
+    if (std::filesystem::exists(beside)) path = beside.lexically_normal().string();
+  }
   try {
     p.file = MeshFileHeader::read(path);
   } catch (const MeshFileError& e) {
@@ -57,9 +64,11 @@ void MeshParameters::declare(ParameterRegistry& r) {
   r.choice("geometry.shape", {"cuboid", "spindle", "file"}, "cuboid",
            "Muscle shape: a cuboid, a fusiform spindle with a circular cross-section, or a mesh file "
            "(geometry.file, docs/meshes.md).");
-  r.string("geometry.file", std::string(""),
-           "Mesh file for geometry.shape: file (HDF5, docs/meshes.md; scripts/make_mesh writes them), "
-           "relative to the working directory. It sets the fiber counts and the length.");
+  r.string(
+      "geometry.file", std::string(""),
+      "Mesh file for geometry.shape: file (HDF5, docs/meshes.md; scripts/make_mesh writes them); a relative "
+      "path is taken from the scenario file's directory, else the working directory. It sets the fiber "
+      "counts and the length.");
   r.real("geometry.bend", Dimension::length, 0.0, Range::at_least(0.0),
          "Spindle: amplitude of the S-shaped bend of the centre line, x_c(z) = bend sin(2 pi z / length).");
   r.real("geometry.length", Dimension::length, 14.8, Range::positive(), "Muscle length along the fibers.");

@@ -1,0 +1,5 @@
+# The dry-run's memory per rank against the measured peak (summary.json) at 1 and 2 ranks.
+add_test(NAME system:estimate_memory_vs_peak
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_memory.sh $<TARGET_FILE:muscle-emg>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(system:estimate_memory_vs_peak PROPERTIES PROCESSORS 2)
