@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 
 #include "muscle_emg/motor/counter_random.hpp"
@@ -147,38 +148,85 @@ void MotorUnitPool::assign_by_territories(const MotorUnitPoolParameters& p) {
   const double fibers = static_cast<double>(c.fibers());
   constexpr int max_iterations = 300;
   constexpr double tolerance = 1e-4;  // relative error of the expected counts
-  std::vector<std::int64_t> sums(n);
-  expected_counts_.assign(n, 0.0);
-  for (int iteration = 0;; ++iteration) {
-    std::fill(sums.begin(), sums.end(), 0);
-    if (c.owns_first_slice()) {
-      for (PetscInt f = 0; f < local; ++f) {
-        const std::size_t a = offsets[static_cast<std::size_t>(f)],
-                          b = offsets[static_cast<std::size_t>(f) + 1];
-        double w = 0.0;
-        for (std::size_t q = a; q < b; ++q) w += weight[static_cast<std::size_t>(candidates[q])];
-        for (std::size_t q = a; q < b; ++q) {
-          const auto m = static_cast<std::size_t>(candidates[q]);
-          sums[m] += to_fixed(weight[m] / w);
-        }
-      }
-    }
-    sum_over_ranks(sums, comm_);
-    double error = 0.0;
-    for (std::size_t m = 0; m < n; ++m) {
-      expected_counts_[m] = static_cast<double>(sums[m]) / fixed_point_scale;
-      const double target = share_[m] * fibers;
-      if (expected_counts_[m] > 0.0) error = std::max(error, std::abs(expected_counts_[m] - target) / target);
-    }
-    fit_iterations_ = iteration;
-    if (error < tolerance || iteration == max_iterations) break;
-    for (std::size_t m = 0; m < n; ++m) {
-      // A MU whose territory covers no fiber keeps its weight; the growth of one that cannot
-      // reach its target (too few fibers in its territory) is bounded.
-      if (expected_counts_[m] > 0.0)
-        weight[m] = std::min(weight[m] * share_[m] * fibers / expected_counts_[m], 1e12);
+  // The fit depends on the fibers only through their candidate sets: each rank counts its
+  // first-slice fibers per distinct set, rank 0 gathers these classes (one Gather and one
+  // Gatherv, instead of an Allreduce per iteration), fits, and broadcasts the weights. The
+  // sums are in fixed point, so the result is the same for any rank count.
+  std::map<std::vector<int>, std::int64_t> local_classes;
+  if (c.owns_first_slice()) {
+    for (PetscInt f = 0; f < local; ++f) {
+      const auto a = static_cast<std::ptrdiff_t>(offsets[static_cast<std::size_t>(f)]);
+      const auto b = static_cast<std::ptrdiff_t>(offsets[static_cast<std::size_t>(f) + 1]);
+      ++local_classes[std::vector<int>(candidates.begin() + a, candidates.begin() + b)];
     }
   }
+  std::vector<std::int64_t> packed;  // per class: multiplicity, size, the MUs
+  for (const auto& [set, count] : local_classes) {
+    packed.push_back(count);
+    packed.push_back(static_cast<std::int64_t>(set.size()));
+    packed.insert(packed.end(), set.begin(), set.end());
+  }
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm_, &rank);
+  MPI_Comm_size(comm_, &ranks);
+  const int length = static_cast<int>(packed.size());
+  std::vector<int> lengths(rank == 0 ? static_cast<std::size_t>(ranks) : 0), displacements;
+  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, comm_);
+  std::vector<std::int64_t> gathered;
+  if (rank == 0) {
+    displacements.assign(static_cast<std::size_t>(ranks), 0);
+    for (int r = 1; r < ranks; ++r)
+      displacements[static_cast<std::size_t>(r)] =
+          displacements[static_cast<std::size_t>(r) - 1] + lengths[static_cast<std::size_t>(r) - 1];
+    gathered.resize(static_cast<std::size_t>(displacements.back() + lengths.back()));
+  }
+  MPI_Gatherv(packed.data(), length, MPI_INT64_T, gathered.data(), lengths.data(), displacements.data(),
+              MPI_INT64_T, 0, comm_);
+
+  expected_counts_.assign(n, 0.0);
+  std::vector<double> fit(2 * n + 1, 0.0);  // weights, expected counts, iterations (broadcast)
+  if (rank == 0) {
+    std::map<std::vector<int>, std::int64_t> classes;
+    for (std::size_t q = 0; q < gathered.size();) {
+      const std::int64_t count = gathered[q], size = gathered[q + 1];
+      const auto first = gathered.begin() + static_cast<std::ptrdiff_t>(q + 2);
+      classes[std::vector<int>(first, first + size)] += count;
+      q += 2 + static_cast<std::size_t>(size);
+    }
+    std::vector<std::int64_t> sums(n);
+    for (int iteration = 0;; ++iteration) {
+      std::fill(sums.begin(), sums.end(), 0);
+      for (const auto& [set, count] : classes) {
+        double w = 0.0;
+        for (int m : set) w += weight[static_cast<std::size_t>(m)];
+        for (int m : set)
+          sums[static_cast<std::size_t>(m)] += count * to_fixed(weight[static_cast<std::size_t>(m)] / w);
+      }
+      double error = 0.0;
+      for (std::size_t m = 0; m < n; ++m) {
+        expected_counts_[m] = static_cast<double>(sums[m]) / fixed_point_scale;
+        const double target = share_[m] * fibers;
+        if (expected_counts_[m] > 0.0)
+          error = std::max(error, std::abs(expected_counts_[m] - target) / target);
+      }
+      fit_iterations_ = iteration;
+      if (error < tolerance || iteration == max_iterations) break;
+      for (std::size_t m = 0; m < n; ++m) {
+        // A MU whose territory covers no fiber keeps its weight; the growth of one that cannot
+        // reach its target (too few fibers in its territory) is bounded.
+        if (expected_counts_[m] > 0.0)
+          weight[m] = std::min(weight[m] * share_[m] * fibers / expected_counts_[m], 1e12);
+      }
+    }
+    std::copy(weight.begin(), weight.end(), fit.begin());
+    std::copy(expected_counts_.begin(), expected_counts_.end(), fit.begin() + static_cast<std::ptrdiff_t>(n));
+    fit[2 * n] = fit_iterations_;
+  }
+  MPI_Bcast(fit.data(), static_cast<int>(fit.size()), MPI_DOUBLE, 0, comm_);
+  std::copy(fit.begin(), fit.begin() + static_cast<std::ptrdiff_t>(n), weight.begin());
+  std::copy(fit.begin() + static_cast<std::ptrdiff_t>(n), fit.begin() + static_cast<std::ptrdiff_t>(2 * n),
+            expected_counts_.begin());
+  fit_iterations_ = static_cast<int>(fit[2 * n]);
 
   // Draw each fiber's MU from the pure function of (seed, natural fiber number).
   local_mu_.assign(static_cast<std::size_t>(local), -1);
