@@ -211,6 +211,9 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
   } catch (const RuntimeError& e) {
     throw InputError(std::string(command_line.scenario_file) + ": parallel: " + e.what());
   }
+  const double check_start = MPI_Wtime();
+  MuscleMesh::validate(mesh_parameters_, comm);  // a mesh file's contents, before any output
+  mesh_check_seconds_ = MPI_Wtime() - check_start;
 }
 
 Simulation::~Simulation() = default;
@@ -348,8 +351,10 @@ void Simulation::open_output() {
 
 void Simulation::build_mesh() {
   auto scope = timer_->scope("init");
-  mesh_ = std::make_unique<MuscleMesh>(mesh_parameters_, comm_);
+  mesh_ = std::make_unique<MuscleMesh>(mesh_parameters_, decomposition_, comm_);
   log_->info("decomposition " + mesh_->decomposition().text());
+  timer_->add("init.mesh_check", mesh_check_seconds_);
+  timer_->add("init.mesh_read", mesh_->read_seconds());
 }
 
 void Simulation::build_motor_units() {
@@ -361,7 +366,7 @@ void Simulation::build_motor_units() {
   }
   auto scope = timer_->scope("output");
   const std::string& dir = run_parameters_.directory;
-  write_motor_units_h5(dir + "/motor_units.h5", *motor_units_, mesh_->geometry(), comm_);
+  write_motor_units_h5(dir + "/motor_units.h5", *motor_units_, *mesh_, comm_);
   write_firings_csv(dir + "/firings.csv", motor_units_->firing_times(), comm_);
   log_->info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv",
                          motor_units_->pool().count()));

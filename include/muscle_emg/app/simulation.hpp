@@ -141,6 +141,7 @@ class Simulation {
   double last_checkpoint_wall_ = 0.0;
   int stop_signal_ = 0;  // the signal that stopped the run, 0 when none
   Decomposition decomposition_;
+  double mesh_check_seconds_ = 0.0;  // MuscleMesh::validate in the constructor [s]
 
   // The run's parts, built by run()'s phases (null until then, or when switched off).
   std::unique_ptr<PhaseTimer> timer_;
