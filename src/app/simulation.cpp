@@ -141,12 +141,14 @@ void Simulation::run() {
   };
   FiberProbes probes(fiber_parameters_.probes, mesh->fiber_dm());
 
+  const double dt = fiber_parameters_.splitting.dt_splitting;
   std::unique_ptr<EmgPhase> emg;
-  {
+  if (EmgPhase::needed(volume_parameters_, electrode_parameters_)) {
     auto scope = timer.scope("3D");
-    emg = std::make_unique<EmgPhase>(*mesh, volume_parameters_, electrode_parameters_, dir);
-    log.info(fmt::format("3D: potential flow in {} CG iterations; {} electrodes, a phi_e solve every {} ms",
-                         emg->flow.iterations(), emg->electrodes.size(), volume_parameters_.dt));
+    emg = std::make_unique<EmgPhase>(*mesh, volume_parameters_, electrode_parameters_, dir, dt);
+    log.info(emg->describe());
+  } else {
+    log.info("3D: off (volume.dt 0 and no electrodes)");
   }
   std::unique_ptr<GridSeries> fibers_out, volume_out;
   {
@@ -154,7 +156,7 @@ void Simulation::run() {
     if (run_parameters_.write_fibers) {
       fibers_out = std::make_unique<GridSeries>(dir, "fibers", mesh->fiber_dm(), GridSeries::Topology::fibers, mesh->comm());
     }
-    if (run_parameters_.write_volume) {
+    if (run_parameters_.write_volume && emg && emg->full_solves()) {
       volume_out = std::make_unique<GridSeries>(dir, "volume", mesh->volume_dm(), GridSeries::Topology::hexahedra, mesh->comm());
       std::vector<double> tissue;
       const GridBox& e = volume_out->element_box();
@@ -182,39 +184,35 @@ void Simulation::run() {
       volume_out->write_step(t, {{"Vm", emg->volume_vm, 1}, {"phi_e", emg->potential.phi_e(), 1}});
       solved_since_write = false;
     }
-    if (++written % 10 == 0) emg->emg.flush();  // as GridSeries: an MPI file sync is dear
+    if (++written % 10 == 0 && emg) emg->flush();  // as GridSeries: an MPI file sync is dear
   };
-  auto solve_phi_e = [&](double t) {
+  // Electrode samples (lead fields) every electrodes.interval, full phi_e solves every volume.dt.
+  auto emg_step = [&](long n) {
+    if (!emg || !emg->due(n)) return;
     fibers->check_blowup();  // a NaN Vm would fail the 3D solve and hide the fiber's own message
     auto scope = timer.scope("3D");
-    emg->solve_phi_e(fibers->vm(), t);
-    solved_since_write = true;
+    if (emg->advance(n, fibers->vm(), fibers->time())) solved_since_write = true;
   };
 
   // The time loop, one splitting step at a time: stimulate, react (0D), diffuse (1D); solve
   // phi_e (3D) and sample the electrodes every volume.dt; write every output interval.
-  const double dt = fiber_parameters_.splitting.dt_splitting;
   // Output times, 3D solve times and the end fall on the nearest splitting step (the end on
   // the next one), each written with its true time.
   const auto steps = static_cast<long>(std::ceil(run_parameters_.end_time / dt - 1e-9));
   auto output_step = [&](long k) { return std::llround(static_cast<double>(k) * run_parameters_.output_interval / dt); };
-  auto solve_step = [&](long k) { return std::llround(static_cast<double>(k) * volume_parameters_.dt / dt); };
-  long outputs = 1, solves = 1;
+  long outputs = 1;
   log.info(fmt::format("fibers: {} splitting, dt_0D {:g} us, dt_1D {:g} us, dt {:g} us, {} steps",
                        fiber_parameters_.splitting.scheme == SplittingParameters::Scheme::strang ? "Strang" : "Godunov",
                        1e3 * fiber_parameters_.splitting.dt_0d, 1e3 * fiber_parameters_.splitting.dt_1d, 1e3 * dt, steps));
   probes.record(0.0, fibers->vm());
   try {
-    solve_phi_e(0.0);
+    emg_step(0);
     write(0.0);
     for (long n = 1; n <= steps; ++n) {
       stimulate(fibers->time() + dt);  // motor-unit firings of the coming step
       fibers->step();                  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
       probes.record(fibers->time(), fibers->vm());
-      if (n >= solve_step(solves)) {
-        solve_phi_e(fibers->time());
-        while (solve_step(solves) <= n) ++solves;
-      }
+      emg_step(n);
       if (n >= output_step(outputs) || n == steps) {
         write(fibers->time());
         if (outputs % 10 == 0) log.info(fmt::format("t = {:g} ms", fibers->time()));
@@ -231,7 +229,7 @@ void Simulation::run() {
     probes.write(dir, comm_);
     fibers_out.reset();
     volume_out.reset();
-    emg->emg.close();
+    if (emg) emg->close();
   }
 
   const MeshSizes& m = mesh->sizes();
@@ -245,12 +243,15 @@ void Simulation::run() {
   summary["dofs"] = {{"fiber_nodes", m.fiber_grid_nodes()}, {"0D", 4 * m.fiber_grid_nodes()},
                      {"1D", m.fiber_grid_nodes()}, {"3D", m.volume_nodes()}};
   summary["phase_seconds"] = phase_summary(timer, comm_);
-  summary["solver_iterations"] = {
-      {"potential_flow", emg->flow.iterations()},
-      {"phi_e", {{"solves", emg->potential.solves()}, {"total", emg->potential.total_iterations()},
-                 {"mean", emg->potential.solves() ? static_cast<double>(emg->potential.total_iterations()) /
-                                                        static_cast<double>(emg->potential.solves())
-                                                  : 0.0}}}};
+  if (emg) {
+    summary["solver_iterations"] = {
+        {"potential_flow", emg->flow.iterations()},
+        {"phi_e", {{"solves", emg->potential.solves()}, {"total", emg->potential.total_iterations()},
+                   {"mean", emg->potential.solves() ? static_cast<double>(emg->potential.total_iterations()) /
+                                                          static_cast<double>(emg->potential.solves())
+                                                    : 0.0}}}};
+    summary["emg"] = emg->summary();
+  }
   summary["peak_memory_bytes"] = reduce_stats(peak_memory_bytes(), comm_);
   const bool cg = fiber_parameters_.diffusion.solver == MonodomainParameters::Solver::petsc_cg;
   summary["fiber"] = {{"solver", cg ? "petsc_cg" : "thomas"},
@@ -261,8 +262,10 @@ void Simulation::run() {
   for (const auto& [phase, stats] : summary["phase_seconds"].items()) {
     log.info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));
   }
-  log.info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average", emg->potential.solves(),
-                       summary["solver_iterations"]["phi_e"]["mean"].get<double>()));
+  if (emg) {
+    log.info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average", emg->potential.solves(),
+                         summary["solver_iterations"]["phi_e"]["mean"].get<double>()));
+  }
   log.info(fmt::format("output in {}: fibers.xdmf, volume.xdmf (ParaView: File > Open, pick the Xdmf3 reader), "
                        "emg.h5 (scripts/plot_emg.py draws it)", dir));
 }

@@ -230,8 +230,9 @@ MuscleMesh::~MuscleMesh() {
   if (comm_ != MPI_COMM_NULL) MPI_Comm_free(&comm_);
 }
 
-std::array<double, 3> MuscleMesh::volume_axis(PetscInt a, PetscInt muscle_elements) const {
-  const PetscInt L = sizes_.layer_elements;
+std::array<double, 3> volume_axis(const MeshParameters& p, const MeshSizes& sizes, PetscInt a,
+                                  PetscInt muscle_elements) {
+  const PetscInt L = sizes.layer_elements;
   const PetscInt m = a - L;
   const double h = 2.0 / static_cast<double>(muscle_elements);
   if (m >= 0 && m <= muscle_elements) return {-1.0 + h * static_cast<double>(m), 0.0, 0.0};
@@ -239,13 +240,24 @@ std::array<double, 3> MuscleMesh::volume_axis(PetscInt a, PetscInt muscle_elemen
   const PetscInt depth = low ? -m : m - muscle_elements;  // 1..L
   double t = 0.0;
   PetscInt left = depth;
-  for (const auto& layer : parameters_.layers) {
+  for (const auto& layer : p.layers) {
     const PetscInt take = std::min<PetscInt>(left, layer.elements);
     t += layer.thickness * static_cast<double>(take) / layer.elements;
     left -= take;
     if (left == 0) break;
   }
   return {low ? -1.0 : 1.0, h * static_cast<double>(depth), t};
+}
+
+Point3 volume_node_position(const MeshParameters& p, const MeshSizes& sizes, PetscInt i, PetscInt j, PetscInt k) {
+  const double hz = p.geometry.length / static_cast<double>(sizes.elements_z);
+  const auto ax = volume_axis(p, sizes, i, sizes.elements_x);
+  const auto ay = volume_axis(p, sizes, j, sizes.elements_y);
+  return Geometry(p.geometry).layer_point(ax[0], ay[0], ax[1], ay[1], ax[2], ay[2], hz * static_cast<double>(k));
+}
+
+std::array<double, 3> MuscleMesh::volume_axis(PetscInt a, PetscInt muscle_elements) const {
+  return muscle_emg::volume_axis(parameters_, sizes_, a, muscle_elements);
 }
 
 int MuscleMesh::element_tissue(PetscInt ex, PetscInt ey) const {
@@ -308,11 +320,8 @@ void MuscleMesh::set_fiber_coordinates() {
 }
 
 void MuscleMesh::set_volume_coordinates() {
-  const double hz = parameters_.geometry.length / static_cast<double>(sizes_.elements_z);
   set_dmda_coordinates(volume_dm_, [&](PetscInt i, PetscInt j, PetscInt k) {
-    const auto ax = volume_axis(i, sizes_.elements_x);
-    const auto ay = volume_axis(j, sizes_.elements_y);
-    return geometry_.layer_point(ax[0], ay[0], ax[1], ay[1], ax[2], ay[2], hz * k);
+    return volume_node_position(parameters_, sizes_, i, j, k);
   });
 }
 

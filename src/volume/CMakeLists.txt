@@ -5,5 +5,6 @@ target_sources(muscle_emg_core PRIVATE
   potential_flow.cpp
   extracellular_potential.cpp
   fiber_to_volume.cpp
-  electrodes.cpp)
+  electrodes.cpp
+  lead_fields.cpp)
 set_source_files_properties(hexahedral_elements.cpp PROPERTIES COMPILE_OPTIONS "${MUSCLE_EMG_KERNEL_FLAGS}")

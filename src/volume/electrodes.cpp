@@ -31,6 +31,17 @@ void ElectrodeParameters::declare(ParameterRegistry& r) {
          "Rotation of the grid in its face [degrees]; 0 puts the rows along the fibers.");
   r.choice("electrodes.grids[].montage", {"monopolar", "bipolar"}, "bipolar",
            "bipolar also records the differences of neighbouring rows (along the fibers).");
+  r.real("electrodes.interval", Dimension::time, 0.05, Range::positive(),
+         "Time between electrode samples, a multiple of fiber.dt_splitting (the default 0.05 ms, 20 kHz, "
+         "becomes the longest multiple within it); sampled from lead fields, independent of volume.dt.");
+  r.real("electrodes.rtol", Dimension::none, 1e-10, Range::between(1e-14, 1e-4),
+         "Relative tolerance of the lead-field solves (one per electrode at start-up).");
+}
+
+std::size_t ElectrodeParameters::size() const {
+  std::size_t n = needles.size();
+  for (const auto& g : grids) n += static_cast<std::size_t>(g.rows) * static_cast<std::size_t>(g.columns);
+  return n;
 }
 
 ElectrodeParameters ElectrodeParameters::from(const ScenarioView& s) {
@@ -40,7 +51,8 @@ ElectrodeParameters ElectrodeParameters::from(const ScenarioView& s) {
     if (x.size() != 3) n.fail("position", std::to_string(x.size()) + " coordinates", "[x, y, z]");
     p.needles.push_back({n.string("name"), {x[0], x[1], x[2]}});
   }
-  for (const auto& g : s.records("electrodes.grids")) {
+  const auto grids = s.records("electrodes.grids");
+  for (const auto& g : grids) {
     Grid grid;
     grid.name = g.string("name");
     grid.face = g.string("face");
@@ -58,20 +70,80 @@ ElectrodeParameters ElectrodeParameters::from(const ScenarioView& s) {
     grid.bipolar = g.string("montage") == "bipolar";
     p.grids.push_back(grid);
   }
+  p.rtol = s.real("electrodes.rtol");
+  p.interval = s.real("electrodes.interval");
+  const double step = s.real("fiber.dt_splitting");
+  const double ratio = p.interval / step;
+  // The default (20 kHz) becomes the longest whole number of splitting steps within it (3 us:
+  // 48 us, 20.8 kHz); a value given must be a multiple, so that the rate is the one asked for.
+  if (!s.given("electrodes.interval"))
+    p.interval = std::max(1.0, std::floor(ratio + 1e-9)) * step;
+  else if (std::abs(ratio - std::round(ratio)) > 1e-6 * std::max(1.0, ratio) || std::round(ratio) < 1) {
+    const double lo = std::max(1.0, std::floor(ratio)) * step,
+                 hi = (std::max(1.0, std::floor(ratio)) + 1) * step;
+    s.fail("electrodes.interval",
+           fmt::format("{:g} us is not a multiple of the splitting step fiber.dt_splitting = {:g} us",
+                       1e3 * p.interval, 1e3 * step),
+           fmt::format("a multiple of {:g} us, e.g. {:g} us or {:g} us", 1e3 * step, 1e3 * lo, 1e3 * hi));
+  }
+  if (p.size() == 0) return p;
+
+  // Every electrode inside the mesh (a grid within its face), checked here so that --dry-run
+  // and the run stop before any output, at the key that places the electrode.
+  const MeshParameters mesh = MeshParameters::from(s);
+  const std::vector<ElectrodeSite> sites = locate_electrodes(mesh, p);
+  const auto needles = s.records("electrodes.needles");
+  for (std::size_t n = 0; n < sites.size(); ++n) {
+    if (sites[n].found) continue;
+    const Point3& q = sites[n].target;
+    if (n < p.needles.size()) {
+      needles[n].fail(
+          "position",
+          fmt::format("{} at ({:g}, {:g}, {:g}) cm lies outside the 3D mesh (muscle and tissue layers)",
+                      sites[n].label, q[0], q[1], q[2]),
+          "a point inside the muscle or its layers");
+    }
+    std::size_t g = 0,
+                end = p.needles.size() + static_cast<std::size_t>(p.grids[0].rows * p.grids[0].columns);
+    while (n >= end) {
+      ++g;
+      end += static_cast<std::size_t>(p.grids[g].rows * p.grids[g].columns);
+    }
+    const Grid& grid = p.grids[g];
+    const int across = grid.face[0] == 'x' ? 1 : 0;
+    const double extent = across == 0 ? mesh.geometry.width : mesh.geometry.height;
+    double depth = 0.0;
+    for (const auto& layer : mesh.layers) depth += layer.thickness;
+    const std::string face_size =
+        mesh.geometry.shape == Shape::cuboid
+            ? fmt::format("{:g} cm across ({} in [{:g}, {:g}] cm) by {:g} cm along z", extent + 2 * depth,
+                          across == 0 ? "x" : "y", -0.5 * extent - depth, 0.5 * extent + depth,
+                          mesh.geometry.length)
+            : fmt::format("a quarter of the circumference across by {:g} cm along z", mesh.geometry.length);
+    const bool centre_outside = grid.centre_along < 0 || grid.centre_along > mesh.geometry.length;
+    grids[g].fail(
+        centre_outside ? "centre" : "spacing",
+        fmt::format("{} at ({} {:g}, z {:g}) cm lies beyond the face {}, which is {}: a {} x {} grid at "
+                    "{:g} cm spacing does not fit there",
+                    sites[n].label, across == 0 ? "x" : "y", q[across], q[2], grid.face, face_size, grid.rows,
+                    grid.columns, grid.spacing),
+        "a grid whose rows and columns fit on the face (fewer electrodes, a smaller spacing or "
+        "another centre)");
+  }
   return p;
 }
 
 namespace {
 
-// The element of `elements` (restricted to `candidates`) that holds the point: face == -1 a
-// point inside (p matched in all three components), else on face axis `face / 2` at reference
-// value face % 2 (p matched in the two other components).
-template <typename Range>
-bool find_element(const HexElements& elements, const Range& candidates, const Point3& p, int face,
-                  PetscInt element[3], Point3& reference) {
+// The element among `candidates` that holds the point: face == -1 a point inside (p matched
+// in all three components), else on face axis `face / 2` at reference value face % 2 (p
+// matched in the two other components).
+template <typename CornersOf>
+bool find_element(const std::vector<std::array<PetscInt, 3>>& candidates, const CornersOf& corners,
+                  const Point3& p, int face, PetscInt element[3], Point3& reference) {
   const double slack = 1e-9;
   for (const auto& [ex, ey, ez] : candidates) {
-    const auto x = elements.corners(ex, ey, ez);
+    const auto x = corners(ex, ey, ez);
     bool outside = false;
     for (int i = 0; i < 3 && !outside; ++i) {
       if (face >= 0 && i == face / 2) continue;
@@ -98,19 +170,10 @@ bool find_element(const HexElements& elements, const Range& candidates, const Po
 
 }  // namespace
 
-Electrodes::Electrodes(const MuscleMesh& mesh, const ElectrodeParameters& p) : mesh_(mesh), parameters_(p) {
-  const HexElements elements(mesh.volume_dm());
-  struct Target {
-    Point3 point;
-    int face;  // -1 inside, else 2 * axis + side
-  };
-  std::vector<Target> targets;
-  for (const auto& n : p.needles) {
-    targets.push_back({n.position, -1});
-    labels_.push_back("needle " + n.name);
-  }
+std::vector<ElectrodeSite> locate_electrodes(const MeshParameters& mesh, const ElectrodeParameters& p) {
+  std::vector<ElectrodeSite> sites;
+  for (const auto& n : p.needles) sites.push_back({"needle " + n.name, n.position, -1});
   for (const auto& g : p.grids) {
-    grid_offsets_.push_back(targets.size());
     const int axis = g.face[0] == 'x' ? 0 : 1;  // the face's normal axis
     const int side = g.face[1] == '+' ? 1 : 0;
     const int across = 1 - axis;
@@ -122,50 +185,70 @@ Electrodes::Electrodes(const MuscleMesh& mesh, const ElectrodeParameters& p) : m
         Point3 q{0.0, 0.0, 0.0};
         q[across] = g.centre_across + du * std::cos(angle) - dv * std::sin(angle);
         q[2] = g.centre_along + du * std::sin(angle) + dv * std::cos(angle);
-        targets.push_back({q, 2 * axis + side});
-        labels_.push_back(fmt::format("grid {}[{},{}]", g.name, row, column));
+        sites.push_back({fmt::format("grid {}[{},{}]", g.name, row, column), q, 2 * axis + side});
       }
   }
-
-  // Candidate elements: all owned ones for needles, the owned boundary layer for a face.
-  std::vector<std::array<PetscInt, 3>> inside, faces[4];
-  const auto& E = elements.counts();
-  elements.for_each([&](PetscInt ex, PetscInt ey, PetscInt ez) {
-    inside.push_back({ex, ey, ez});
-    if (ex == 0) faces[0].push_back({ex, ey, ez});
-    if (ex == E[0] - 1) faces[1].push_back({ex, ey, ez});
-    if (ey == 0) faces[2].push_back({ex, ey, ez});
-    if (ey == E[1] - 1) faces[3].push_back({ex, ey, ez});
-  });
-
-  int rank = 0;
-  MPI_Comm_rank(mesh.comm(), &rank);
-  const std::size_t n = targets.size();
-  std::vector<int> claim(n, std::numeric_limits<int>::max());
-  std::vector<Located> found(n);
-  for (std::size_t e = 0; e < n; ++e) {
-    const Target& t = targets[e];
-    if (find_element(elements, t.face < 0 ? inside : faces[t.face], t.point, t.face, found[e].element,
-                     found[e].reference)) {
-      claim[e] = rank;
+  const MeshSizes m = MeshSizes::of(mesh);
+  const PetscInt ex_count = m.volume_x - 1, ey_count = m.volume_y - 1, ez_count = m.elements_z;
+  const double hz = mesh.geometry.length / static_cast<double>(ez_count);
+  auto corners = [&](PetscInt ex, PetscInt ey, PetscInt ez) {
+    trilinear::Corners c{};
+    for (int a = 0; a < 8; ++a)
+      c[a] = volume_node_position(mesh, m, ex + (a & 1), ey + ((a >> 1) & 1), ez + ((a >> 2) & 1));
+    return c;
+  };
+  std::vector<std::array<PetscInt, 3>> candidates;
+  for (ElectrodeSite& site : sites) {
+    const double z = site.target[2];
+    if (!(z >= -1e-9 * hz && z <= mesh.geometry.length + 1e-9 * hz)) continue;  // NaN too
+    // The slab of z and its neighbours (a point on a slab boundary may round either way).
+    const auto k = std::clamp<PetscInt>(static_cast<PetscInt>(std::floor(z / hz)), 0, ez_count - 1);
+    candidates.clear();
+    for (PetscInt ez = std::max<PetscInt>(0, k - 1); ez <= std::min(ez_count - 1, k + 1); ++ez) {
+      if (site.face < 0) {
+        for (PetscInt ey = 0; ey < ey_count; ++ey)
+          for (PetscInt ex = 0; ex < ex_count; ++ex) candidates.push_back({ex, ey, ez});
+      } else if (site.face / 2 == 0) {
+        for (PetscInt ey = 0; ey < ey_count; ++ey)
+          candidates.push_back({site.face % 2 ? ex_count - 1 : 0, ey, ez});
+      } else {
+        for (PetscInt ex = 0; ex < ex_count; ++ex)
+          candidates.push_back({ex, site.face % 2 ? ey_count - 1 : 0, ez});
+      }
+    }
+    site.found = find_element(candidates, corners, site.target, site.face, site.element, site.reference);
+    if (site.found) {
+      site.position =
+          trilinear::map(corners(site.element[0], site.element[1], site.element[2]), site.reference);
     }
   }
-  MPI_Allreduce(MPI_IN_PLACE, claim.data(), static_cast<int>(n), MPI_INT, MPI_MIN, mesh.comm());
-  std::vector<double> xyz(3 * n, 0.0);
-  for (std::size_t e = 0; e < n; ++e) {
-    if (claim[e] == std::numeric_limits<int>::max()) {
-      const Point3& q = targets[e].point;
+  return sites;
+}
+
+Electrodes::Electrodes(const MuscleMesh& mesh, const ElectrodeParameters& p) : mesh_(mesh), parameters_(p) {
+  const HexElements elements(mesh.volume_dm());
+  std::size_t first = p.needles.size();
+  for (const auto& g : p.grids) {
+    grid_offsets_.push_back(first);
+    first += static_cast<std::size_t>(g.rows) * static_cast<std::size_t>(g.columns);
+  }
+  const GridBox& owned = elements.owned();
+  const std::vector<ElectrodeSite> sites = locate_electrodes(mesh.parameters(), p);
+  for (std::size_t e = 0; e < sites.size(); ++e) {
+    const ElectrodeSite& site = sites[e];
+    if (!site.found) {
+      const Point3& q = site.target;
       throw InputError(fmt::format("electrodes: {} at ({:g}, {:g}, {:g}) cm lies outside the 3D mesh{}",
-                                   labels_[e], q[0], q[1], q[2], targets[e].face < 0 ? "" : " face"));
+                                   site.label, q[0], q[1], q[2], site.face < 0 ? "" : " face"));
     }
-    if (claim[e] != rank) continue;
-    const Located& l = found[e];
-    owned_.emplace_back(e, l);
-    const Point3 x = trilinear::map(elements.corners(l.element[0], l.element[1], l.element[2]), l.reference);
-    for (int i = 0; i < 3; ++i) xyz[3 * e + i] = x[i];
+    labels_.push_back(site.label);
+    positions_.push_back(site.position);
+    const PetscInt* x = site.element;
+    if (x[0] >= owned.xs && x[0] < owned.xs + owned.nx && x[1] >= owned.ys && x[1] < owned.ys + owned.ny &&
+        x[2] >= owned.zs && x[2] < owned.zs + owned.nz) {
+      owned_.emplace_back(e, Located{{x[0], x[1], x[2]}, site.reference});
+    }
   }
-  MPI_Allreduce(MPI_IN_PLACE, xyz.data(), static_cast<int>(3 * n), MPI_DOUBLE, MPI_SUM, mesh.comm());
-  for (std::size_t e = 0; e < n; ++e) positions_.push_back({xyz[3 * e], xyz[3 * e + 1], xyz[3 * e + 2]});
   MUSCLE_EMG_PETSC(DMCreateLocalVector(mesh.volume_dm(), local_.out()));
 }
 
@@ -187,6 +270,23 @@ std::vector<double> Electrodes::sample(Vec phi_e) const {
   MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
                 mesh_.comm());
   return values;
+}
+
+void Electrodes::interpolation_vector(std::size_t n, Vec e) const {
+  DM dm = mesh_.volume_dm();
+  MUSCLE_EMG_PETSC(VecSet(local_, 0.0));
+  PetscScalar*** v = nullptr;
+  MUSCLE_EMG_PETSC(DMDAVecGetArray(dm, local_, &v));
+  for (const auto& [index, l] : owned_) {
+    if (index != n) continue;
+    const auto w = trilinear::shape(l.reference);
+    for (int a = 0; a < 8; ++a)
+      v[l.element[2] + ((a >> 2) & 1)][l.element[1] + ((a >> 1) & 1)][l.element[0] + (a & 1)] += w[a];
+  }
+  MUSCLE_EMG_PETSC(DMDAVecRestoreArray(dm, local_, &v));
+  MUSCLE_EMG_PETSC(VecSet(e, 0.0));
+  MUSCLE_EMG_PETSC(DMLocalToGlobalBegin(dm, local_, ADD_VALUES, e));
+  MUSCLE_EMG_PETSC(DMLocalToGlobalEnd(dm, local_, ADD_VALUES, e));
 }
 
 }  // namespace muscle_emg

@@ -7,8 +7,9 @@
 namespace muscle_emg {
 
 void VolumeParameters::declare(ParameterRegistry& r) {
-  r.real("volume.dt", Dimension::time, 0.5, Range::positive(),
-         "Interval between 3D phi_e solves and electrode samples (0.5 ms gives a 2 kHz EMG).");
+  r.real("volume.dt", Dimension::time, 0.5, Range::non_negative(),
+         "Interval between full 3D phi_e solves for volume.h5 (pictures); 0 turns them off. The electrodes "
+         "are sampled from lead fields every electrodes.interval, independent of it.");
   r.reals("volume.sigma_i", Dimension::conductivity, {8.93, 0.893}, Range::non_negative(),
           "Intracellular conductivity [along, across] the fibers in the muscle (0 in passive layers).");
   r.reals("volume.sigma_e", Dimension::conductivity, {6.7, 6.7}, Range::positive(),

@@ -80,4 +80,19 @@ int PureNeumannSolver::solve(Vec b, Vec x) {
   return static_cast<int>(iterations);
 }
 
+int PureNeumannSolver::solve(Vec b, Vec x, double rtol) {
+  PetscReal old_rtol = 0, abstol = 0, dtol = 0;
+  PetscInt maxits = 0;
+  MUSCLE_EMG_PETSC(KSPGetTolerances(ksp_, &old_rtol, &abstol, &dtol, &maxits));
+  MUSCLE_EMG_PETSC(KSPSetTolerances(ksp_, rtol, abstol, dtol, maxits));
+  try {
+    const int iterations = solve(b, x);
+    MUSCLE_EMG_PETSC(KSPSetTolerances(ksp_, old_rtol, abstol, dtol, maxits));
+    return iterations;
+  } catch (...) {
+    KSPSetTolerances(ksp_, old_rtol, abstol, dtol, maxits);
+    throw;
+  }
+}
+
 }  // namespace muscle_emg

@@ -75,6 +75,15 @@ struct MeshSizes {
 /// (global node indices) and refreshes its ghosted copy.
 void set_dmda_coordinates(DM dm, const std::function<Point3(PetscInt, PetscInt, PetscInt)>& position);
 
+/// Logical coordinate and layer depth of 3D node index `a` along x (or y, with the muscle's
+/// element count Ey): {X clamped to [-1, 1], overshoot, depth [cm]}. No PETSc objects.
+std::array<double, 3> volume_axis(const MeshParameters& p, const MeshSizes& sizes, PetscInt a,
+                                  PetscInt muscle_elements);
+
+/// Position [cm] of 3D node (i, j, k) of the mesh of `p` (what MuscleMesh sets as its
+/// coordinates), computed without PETSc objects (for checks in --dry-run). Not collective.
+Point3 volume_node_position(const MeshParameters& p, const MeshSizes& sizes, PetscInt i, PetscInt j, PetscInt k);
+
 /// Collective. Ranks per compute node (the fewest on any node), from MPI's shared-memory split.
 int ranks_per_node(MPI_Comm comm);
 

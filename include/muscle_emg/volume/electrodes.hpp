@@ -7,9 +7,12 @@
 ///     orientation angle. A grid point is given by its two in-face coordinates (for faces
 ///     y-/y+: x and z; for x-/x+: y and z) and sits on the mesh's outer surface there (the
 ///     curved surface of a spindle included).
-/// Each electrode is located once (Newton inversion of the trilinear map of the element
-/// that holds it) by the rank owning that element, and sampled there by trilinear
-/// interpolation. Electrodes are numbered needles first, then grids in order, row-major.
+/// Each electrode is located once, without PETSc objects (locate_electrodes: the node
+/// positions of the mesh parameters, the z slab of the point, Newton inversion of the
+/// trilinear map of the element that holds it), so that the scenario check of --dry-run finds
+/// a needle outside the mesh or a grid too wide for its face; the rank owning that element
+/// samples it by trilinear interpolation. Electrodes are numbered needles first, then grids
+/// in order, row-major.
 
 #include <string>
 #include <vector>
@@ -39,16 +42,37 @@ struct ElectrodeParameters {
   };
   std::vector<Needle> needles;
   std::vector<Grid> grids;
+  double interval = 0.05;  ///< time between electrode samples [ms] (a multiple of the splitting step)
+  double rtol = 1e-10;     ///< relative tolerance of the lead-field solves
 
+  std::size_t size() const;
   static void declare(ParameterRegistry& registry);
   /// A grid without `centre` sits at the middle of its face (z = geometry.length / 2).
+  /// Locates every electrode on the mesh of the scenario's mesh keys (locate_electrodes) and
+  /// fails at the needle's position or the grid's key when one lies outside the mesh.
   static ElectrodeParameters from(const ScenarioView& scenario);
 };
 
+/// Where an electrode sits in the 3D mesh.
+struct ElectrodeSite {
+  std::string label;      ///< "needle tip", "grid top[2,3]"
+  Point3 target{};        ///< needle: the position; grid: the in-face coordinates (normal component 0) [cm]
+  int face = -1;          ///< -1 for a needle, else 2 * normal axis + side (0: x-, 1: x+, 2: y-, 3: y+)
+  bool found = false;     ///< false when the point lies outside the mesh (or beyond its face)
+  PetscInt element[3]{};  ///< global element indices
+  Point3 reference{};     ///< reference coordinates in the element, each in [0, 1]
+  Point3 position{};      ///< [cm]
+};
+
+/// Locates every electrode of `p` on the 3D mesh of `mesh` from the node positions alone (no
+/// PETSc objects, not collective; the same on every rank). Cost per electrode: the elements
+/// of its z slab (needles) or of the slab's row on its face (grids), not the whole mesh.
+std::vector<ElectrodeSite> locate_electrodes(const MeshParameters& mesh, const ElectrodeParameters& p);
+
 class Electrodes {
  public:
-  /// Collective. Locates every electrode; throws InputError naming an electrode that lies
-  /// outside the mesh.
+  /// Collective. Locates every electrode (locate_electrodes); throws InputError naming an
+  /// electrode that lies outside the mesh.
   Electrodes(const MuscleMesh& mesh, const ElectrodeParameters& parameters);
 
   std::size_t size() const { return positions_.size(); }
@@ -62,6 +86,9 @@ class Electrodes {
 
   /// Collective. phi_e (a global Vec of volume_dm()) at every electrode, on every rank.
   std::vector<double> sample(Vec phi_e) const;
+  /// Collective. Sets the global Vec `e` of volume_dm() to electrode n's interpolation
+  /// weights (e . phi = the sampled value; 8 nonzeros summing to 1).
+  void interpolation_vector(std::size_t n, Vec e) const;
 
  private:
   struct Located {

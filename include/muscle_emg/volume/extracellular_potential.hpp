@@ -23,7 +23,7 @@ class ScenarioView;
 
 /// The scenario's `volume.*` keys of the 3D solve.
 struct VolumeParameters {
-  double dt = 0.5;                ///< interval between 3D solves [ms]
+  double dt = 0.5;                ///< interval between full 3D solves [ms]; 0: none (signals only)
   double sigma_i_along = 8.93;    ///< intracellular conductivity along the fibers [mS/cm]
   double sigma_i_across = 0.893;  ///< ... across the fibers [mS/cm]
   double sigma_e_along = 6.7;     ///< extracellular conductivity along the fibers [mS/cm]
@@ -45,10 +45,12 @@ class ExtracellularPotential {
   /// volume_dm()), starting from the previous phi_e. Returns the GMRES iteration count.
   int solve(Vec vm);
 
-  /// The latest phi_e [mV] (zero volume mean), a global Vec of volume_dm().
+  /// The latest phi_e [mV] (zero volume mean), a global Vec of volume_dm(). The next solve
+  /// starts from it: with the counters below, the time-varying state of this class.
   Vec phi_e() const { return phi_e_; }
   Mat intracellular_matrix() const { return B_; }
   const PureNeumannSolver& solver() const { return *solver_; }
+  PureNeumannSolver& solver() { return *solver_; }
   long total_iterations() const { return total_iterations_; }
   long solves() const { return solves_; }
 

@@ -37,9 +37,15 @@ class PureNeumannSolver {
   /// Collective. Solves A x = b; `x` is the initial guess on entry and the zero-mean solution
   /// on return. Throws RuntimeError when the solver diverges. Returns the iteration count.
   int solve(Vec b, Vec x);
+  /// The same at relative tolerance `rtol` for this solve only (the lead fields' solves).
+  int solve(Vec b, Vec x, double rtol);
 
   Mat matrix() const { return A_; }
   KSP ksp() const { return ksp_; }
+  /// The lumped mass vector m (m_a = int N_a dV) that defines the zero-mean reference.
+  Vec mass() const { return mass_; }
+  /// m . 1, the volume of the domain [cm^3].
+  double volume() const { return volume_; }
   /// Collective. Shifts x to zero volume mean.
   void remove_mean(Vec x) const;
 

@@ -4,3 +4,9 @@ add_test(NAME system:emg_file_and_plot
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_emg.sh $<TARGET_FILE:muscle-emg> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(system:emg_file_and_plot PROPERTIES PROCESSORS 2)
+
+# Electrodes outside the mesh: located errors in --dry-run and real runs (1, 2 ranks), nothing written.
+add_test(NAME system:electrode_errors
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_electrode_errors.sh $<TARGET_FILE:muscle-emg> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work_errors)
+set_tests_properties(system:electrode_errors PROPERTIES PROCESSORS 2)

@@ -1,8 +1,8 @@
 """check_emg.py DIR: emg.h5 of the demo scenario (cuboid 0.3 x 0.3 x 2 cm, 2 mm fat, a needle
 at (0.05, 0.05, 1.3) cm, an 8 x 3 grid of 2 mm on y+ centred at z = 1 cm) is consistent:
-times every volume.dt (on the nearest fiber step), the grid datasets slice /phi_e, bipolar = row differences, positions
-where the scenario puts them, and each electrode's phi_e equals phi_e of volume.h5 (same
-times) interpolated trilinearly at its position by this script (the cuboid mesh is a tensor
+samples every electrodes.interval (lead fields), the grid datasets slice /phi_e, bipolar = row
+differences, positions where the scenario puts them, and at every full solve (volume.h5) each
+electrode's lead-field sample equals that phi_e interpolated trilinearly at its position by this script (the cuboid mesh is a tensor
 grid, so the interpolation needs no element search).
 """
 import json
@@ -15,7 +15,7 @@ import numpy as np
 run = sys.argv[1]
 summary = json.load(open(os.path.join(run, "summary.json")))
 sc = summary["scenario"]
-dt, end = sc["volume"]["dt"], sc["simulation"]["end_time"]
+dt, end = sc["electrodes"]["interval"], sc["simulation"]["end_time"]
 needle = np.array(sc["electrodes"]["needles"][0]["position"])
 grid = sc["electrodes"]["grids"][0]
 R, C, h = grid["rows"], grid["columns"], grid["spacing"]
@@ -27,7 +27,7 @@ with h5py.File(os.path.join(run, "emg.h5"), "r") as f:
     kind, row, col = f["electrodes/grid"][()], f["electrodes/row"][()], f["electrodes/column"][()]
     assert f.attrs["needle_names"].decode() == "tip" and f.attrs["grid_faces"].decode() == "y+"
 
-# 3D solves fall on the nearest fiber splitting step.
+# Samples every electrodes.interval, a multiple of the splitting step.
 step = sc["fiber"]["dt_splitting"]
 expected_t = np.round(np.arange(0.0, end + 0.5 * dt, dt) / step) * step
 expected_t = expected_t[expected_t <= end + step]
@@ -70,9 +70,10 @@ with h5py.File(os.path.join(run, "volume.h5"), "r") as v:
     worst = 0.0
     for s, time in zip(steps, vt):
         n = int(np.argmin(np.abs(t - time)))
-        assert abs(t[n] - time) < 1e-9, "output times are 3D solve times in this scenario"
+        assert abs(t[n] - time) < 1e-9, "volume steps are electrode sample times in this scenario"
         field = v["steps"][s]["phi_e"][()]
         for e in range(E):
             worst = max(worst, abs(interpolate(field, pos[e]) - phi[n, e]))
-assert worst < 1e-9, f"electrode samples differ from volume.h5's phi_e by {worst} mV"
-print(f"emg.h5: {len(t)} samples of {E} electrodes, consistent with volume.h5 to {worst:.1e} mV")
+scale = np.max(np.abs(phi))
+assert worst < 1e-6 * scale, f"lead-field samples differ from volume.h5's phi_e by {worst} mV of {scale} mV"
+print(f"emg.h5: {len(t)} samples of {E} electrodes, consistent with volume.h5 ({len(steps)} steps) to {worst:.1e} mV")

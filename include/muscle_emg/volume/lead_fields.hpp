@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// Electrode signals by reciprocity (lead fields): each electrode's value is a fixed linear
+/// functional of the fibers' Vm, computed once and then sampled for a dot product.
+///
+/// With the discrete system A phi = -B v of ExtracellularPotential (A = K(sigma_i + sigma_e),
+/// B = K(sigma_i), both symmetric with the constants as null space), v = T Vm the
+/// fiber-to-volume map and phi shifted to zero volume mean (phi = P x, P = I - 1 m^T/(m.1),
+/// m the lumped mass), an electrode with interpolation weights e reads
+///   e . phi = r . x,  r = P^T e = e - m (1.e)/(1.m)   (1.r = 0: r lies in the range of A)
+///           = (A g) . x = g . A x = -g . B v = l . v,  with A g = r and l = -B g.
+/// g is determined up to a constant, which B 1 = 0 removes. So one solve of A g = r per
+/// electrode (the same operator and AMG as the full solve) gives its lead vector l on the 3D
+/// nodes, and a sample is l . (T Vm). docs/volume.md has the derivation with layers and
+/// curved elements. A bipolar channel is the difference of two lead vectors, i.e. of two
+/// samples.
+///
+/// Storage and cost: one Vec of volume_dm() per electrode (8 bytes per 3D node and electrode,
+/// not per fiber node: T^T l has as many entries as fiber nodes, 27x more at the paper's
+/// strides); a sample is one fiber-to-volume map of Vm plus one VecMDot (E local dot
+/// products and one MPI_Allreduce of E values).
+
+#include <vector>
+
+#include "muscle_emg/mesh/muscle_mesh.hpp"
+#include "muscle_emg/util/petsc.hpp"
+#include "muscle_emg/volume/electrodes.hpp"
+#include "muscle_emg/volume/extracellular_potential.hpp"
+#include "muscle_emg/volume/fiber_to_volume.hpp"
+
+namespace muscle_emg {
+
+class LeadFields {
+ public:
+  /// Collective. One solve per electrode with `potential`'s operator and preconditioner at
+  /// relative tolerance `rtol` (the AMG is set up by the first solve if it was not yet).
+  /// Keeps references to `map`; `potential`'s phi_e is untouched.
+  LeadFields(const MuscleMesh& mesh, const Electrodes& electrodes, ExtracellularPotential& potential,
+             const FiberToVolume& map, double rtol);
+
+  std::size_t size() const { return leads_.size(); }
+  /// Lead vector l of electrode n (a global Vec of volume_dm()) [mV per mV of v].
+  Vec lead(std::size_t n) const { return leads_[n]; }
+
+  /// Collective. phi_e [mV] at every electrode from the fibers' Vm [mV] (a global Vec of
+  /// fiber_dm()), the same on every rank.
+  std::vector<double> sample(Vec fiber_vm) const;
+  /// Collective. The same from Vm already on the 3D nodes (a global Vec of volume_dm()).
+  std::vector<double> sample_volume(Vec volume_vm) const;
+
+  /// Wall time of the lead-field solves [s] and their GMRES iterations in all.
+  double setup_seconds() const { return setup_seconds_; }
+  long setup_iterations() const { return setup_iterations_; }
+
+ private:
+  const FiberToVolume& map_;
+  std::vector<PetscVec> leads_;
+  std::vector<Vec> raw_;  // the same handles, for VecMDot
+  PetscVec volume_vm_;    // scratch for sample()
+  double setup_seconds_ = 0.0;
+  long setup_iterations_ = 0;
+};
+
+}  // namespace muscle_emg
