@@ -1,8 +1,8 @@
 #include "muscle_emg/app/emg_phase.hpp"
 
+#include <fmt/format.h>
 #include <mpi.h>
 
-#include <fmt/format.h>
 #include <cmath>
 
 #include "muscle_emg/util/error.hpp"
@@ -20,9 +20,10 @@ EmgPhase::EmgPhase(const MuscleMesh& mesh, const VolumeParameters& volume,
       to_volume(mesh),
       electrodes(mesh, electrode_parameters),
       comm_(mesh.comm()),
+      full_solves_(volume.dt > 0.0),
       sample_stride_(std::max(1L, std::lround(electrode_parameters.interval / dt))),
-      solve_ratio_(volume.dt > 0.0 ? volume.dt / dt : 0.0),
-      interval_(static_cast<double>(sample_stride_) * dt) {
+      interval_(static_cast<double>(sample_stride_) * dt),
+      volume_dt_(volume.dt) {
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh.volume_dm(), volume_vm.out()));
   MUSCLE_EMG_PETSC(VecSet(volume_vm, 0.0));
   if (electrodes.size() > 0) {
@@ -31,58 +32,64 @@ EmgPhase::EmgPhase(const MuscleMesh& mesh, const VolumeParameters& volume,
   }
 }
 
-bool EmgPhase::advance(long n, Vec fiber_vm, double time) {
-  const bool sample = sample_due(n), solve = solve_due(n);
-  if (solve) {
-    to_volume.map(fiber_vm, volume_vm);
-    potential.solve(volume_vm);
-    while (solve_step(next_solve_) <= n) ++next_solve_;
-  }
-  if (sample) {
-    const double start = MPI_Wtime();
-    // After a full solve the mapped Vm is at hand; otherwise the lead fields map it.
-    const std::vector<double> values = solve ? leads_->sample_volume(volume_vm) : leads_->sample(fiber_vm);
-    sample_seconds_ += MPI_Wtime() - start;
-    ++samples_;
-    file_->record(time, values);
-  }
-  return solve;
+void EmgPhase::solve_phi_e(Vec fiber_vm) {
+  to_volume.map(fiber_vm, volume_vm);
+  potential.solve(volume_vm);
 }
 
-void EmgPhase::resume_at(long n) {
-  next_solve_ = 0;
-  while (solve_ratio_ > 0.0 && solve_step(next_solve_) <= n) ++next_solve_;
+void EmgPhase::sample(Vec fiber_vm, double time) {
+  MUSCLE_EMG_VERIFY(leads_ != nullptr, "an electrode sample without electrodes");
+  const double start = MPI_Wtime();
+  const std::size_t E = leads_->size();
+  partial_.resize(partial_.size() + E);
+  leads_->sample_partial(fiber_vm, partial_.data() + partial_.size() - E);
+  times_.push_back(time);
+  ++samples_;
+  sample_seconds_ += MPI_Wtime() - start;
+  if (times_.size() >= block) write_buffer();
+}
+
+void EmgPhase::write_buffer() {
+  if (!file_ || times_.empty()) return;
+  const double start = MPI_Wtime();
+  MPI_Allreduce(MPI_IN_PLACE, partial_.data(), static_cast<int>(partial_.size()), MPI_DOUBLE, MPI_SUM, comm_);
+  file_->record_rows(times_, partial_);
+  times_.clear();
+  partial_.clear();
+  write_seconds_ += MPI_Wtime() - start;
 }
 
 std::string EmgPhase::describe() const {
   std::string text = fmt::format("3D: potential flow in {} CG iterations; ", flow.iterations());
   if (leads_) {
     text += fmt::format(
-        "{} electrodes sampled every {:g} ms ({:g} kHz) from lead fields ({} GMRES iterations, "
-        "{:.3g} s, {:.3g} s per electrode); ",
+        "{} electrodes sampled every {:g} ms ({:.3g} kHz) from lead fields ({} GMRES iterations, {:.3g} s, "
+        "{:.3g} s per electrode); ",
         electrodes.size(), interval_, 1.0 / interval_, leads_->setup_iterations(), leads_->setup_seconds(),
         leads_->setup_seconds() / static_cast<double>(electrodes.size()));
   } else {
     text += "no electrodes (no emg.h5); ";
   }
-  text += full_solves() ? fmt::format("a full phi_e solve every {:g} ms for volume.h5",
-                                      solve_ratio_ * (interval_ / static_cast<double>(sample_stride_)))
-                        : std::string("no full phi_e solves (volume.dt 0)");
+  text += full_solves_ ? fmt::format("a full phi_e solve every {:g} ms for volume.h5", volume_dt_)
+                       : std::string("no full phi_e solves (volume.dt 0)");
   return text;
 }
 
 void EmgPhase::flush() {
+  write_buffer();
   if (file_) file_->flush();
 }
 
 void EmgPhase::close() {
+  write_buffer();
   if (file_) file_->close();
 }
 
 nlohmann::json EmgPhase::summary() const {
-  double costs[2] = {leads_ ? leads_->setup_seconds() : 0.0, sample_seconds_};
-  MPI_Allreduce(MPI_IN_PLACE, costs, 2, MPI_DOUBLE, MPI_MAX, comm_);
+  double costs[3] = {leads_ ? leads_->setup_seconds() : 0.0, sample_seconds_, write_seconds_};
+  MPI_Allreduce(MPI_IN_PLACE, costs, 3, MPI_DOUBLE, MPI_MAX, comm_);
   const auto E = static_cast<double>(electrodes.size());
+  const double samples = static_cast<double>(std::max(samples_, 1L));
   nlohmann::json s;
   s["electrodes"] = electrodes.size();
   s["sample_interval_ms"] = leads_ ? interval_ : 0.0;
@@ -93,7 +100,9 @@ nlohmann::json EmgPhase::summary() const {
                      {"seconds_per_electrode", E > 0 ? costs[0] / E : 0.0},
                      {"gmres_iterations", leads_ ? leads_->setup_iterations() : 0L}};
   s["sampling"] = {{"seconds", costs[1]},
-                   {"seconds_per_sample", samples_ > 0 ? costs[1] / static_cast<double>(samples_) : 0.0}};
+                   {"seconds_per_sample", costs[1] / samples},
+                   {"reduce_and_write_seconds", costs[2]},
+                   {"reduce_and_write_seconds_per_sample", costs[2] / samples}};
   return s;
 }
 

@@ -53,25 +53,31 @@ EmgFile::~EmgFile() {
   }
 }
 
-void EmgFile::record(double time, const std::vector<double>& values) {
+void EmgFile::record(double time, const std::vector<double>& values) { record_rows({time}, values); }
+
+void EmgFile::record_rows(const std::vector<double>& times, const std::vector<double>& values) {
   MUSCLE_EMG_VERIFY(file_ != nullptr, "EMG sample after close");
-  MUSCLE_EMG_VERIFY(values.size() == electrodes_.size(), "one EMG sample per electrode expected");
+  const std::size_t E = electrodes_.size(), T = times.size();
+  MUSCLE_EMG_VERIFY(values.size() == T * E, "one EMG sample per electrode and time expected");
+  if (T == 0) return;
   Hdf5File& file = *file_;
-  file.append_row("/time", {time}, {});
-  ++samples_;
-  if (values.empty()) return;
-  file.append_row("/phi_e", values, {static_cast<std::int64_t>(values.size())});
+  file.append_row("/time", times, {});
+  samples_ += T;
+  if (E == 0) return;
+  file.append_row("/phi_e", values, {static_cast<std::int64_t>(E)});
   const ElectrodeParameters& p = electrodes_.parameters();
   for (std::size_t g = 0; g < p.grids.size(); ++g) {
     const std::int64_t R = p.grids[g].rows, C = p.grids[g].columns;
-    const double* sample = values.data() + electrodes_.grid_offset(g);
     const std::string group = "/grids/" + std::to_string(g);
-    file.append_row(group + "/phi_e", std::vector<double>(sample, sample + R * C), {R, C});
-    if (!p.grids[g].bipolar || R < 2) continue;
-    std::vector<double> bipolar;
-    for (std::int64_t r = 0; r + 1 < R; ++r)
-      for (std::int64_t c = 0; c < C; ++c) bipolar.push_back(sample[(r + 1) * C + c] - sample[r * C + c]);
-    file.append_row(group + "/bipolar", bipolar, {R - 1, C});
+    std::vector<double> monopolar, bipolar;
+    for (std::size_t t = 0; t < T; ++t) {
+      const double* sample = values.data() + t * E + electrodes_.grid_offset(g);
+      monopolar.insert(monopolar.end(), sample, sample + R * C);
+      for (std::int64_t r = 0; r + 1 < R; ++r)
+        for (std::int64_t c = 0; c < C; ++c) bipolar.push_back(sample[(r + 1) * C + c] - sample[r * C + c]);
+    }
+    file.append_row(group + "/phi_e", monopolar, {R, C});
+    if (p.grids[g].bipolar && R >= 2) file.append_row(group + "/bipolar", bipolar, {R - 1, C});
   }
 }
 

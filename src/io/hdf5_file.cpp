@@ -55,7 +55,9 @@ void Hdf5File::append_row(const std::string& path, const std::vector<double>& ro
                           const std::vector<std::int64_t>& row_shape) {
   hsize_t row_size = 1;
   for (const std::int64_t n : row_shape) row_size *= static_cast<hsize_t>(n);
-  MUSCLE_EMG_VERIFY(row_size > 0 && row.size() == row_size, "append_row: " + path + " has the wrong row size");
+  MUSCLE_EMG_VERIFY(row_size > 0 && !row.empty() && row.size() % row_size == 0,
+                    "append_row: " + path + " has the wrong row size");
+  const hsize_t added = row.size() / row_size;  // whole rows, appended in one collective write
   std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(1, 8192 / row_size)};
   for (const std::int64_t n : row_shape) {
     dims.push_back(static_cast<hsize_t>(n));
@@ -82,15 +84,16 @@ void Hdf5File::append_row(const std::string& path, const std::vector<double>& ro
   H5Sget_simple_extent_dims(file_space, dims.data(), nullptr);
   H5Sclose(file_space);
   const hsize_t rows = dims[0];
-  dims[0] = rows + 1;
+  dims[0] = rows + added;
   check(H5Dset_extent(set, dims.data()), "extend " + path);
   file_space = H5Dget_space(set);
   std::vector<hsize_t> start(dims.size(), 0), count(dims.begin(), dims.end());
   start[0] = rows;
-  count[0] = 1;
+  count[0] = added;
   int rank = 0;
   MPI_Comm_rank(comm_, &rank);
-  const hid_t mem_space = H5Screate_simple(1, &row_size, nullptr);
+  const hsize_t values = row.size();
+  const hid_t mem_space = H5Screate_simple(1, &values, nullptr);
   if (rank == 0) {
     check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
           "hyperslab");

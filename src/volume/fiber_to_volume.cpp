@@ -14,11 +14,11 @@ FiberToVolume::FiberToVolume(const MuscleMesh& mesh) : mesh_(mesh) {
   for (PetscInt n = 0; n < w.size(); ++n) w[n] = w[n] > 0.0 ? 1.0 / w[n] : 0.0;
 }
 
-void FiberToVolume::accumulate(const PetscScalar* values, Vec target) const {
+void FiberToVolume::accumulate_into(const PetscScalar* values, Vec local) const {
   DM dm = mesh_.volume_dm();
-  MUSCLE_EMG_PETSC(VecSet(local_, 0.0));
+  MUSCLE_EMG_PETSC(VecSet(local, 0.0));
   PetscScalar*** v = nullptr;
-  MUSCLE_EMG_PETSC(DMDAVecGetArray(dm, local_, &v));
+  MUSCLE_EMG_PETSC(DMDAVecGetArray(dm, local, &v));
   const GridBox& b = mesh_.fiber_box();
   PetscInt n = 0;
   for (PetscInt k = b.zs; k < b.zs + b.nz; ++k)
@@ -34,10 +34,20 @@ void FiberToVolume::accumulate(const PetscScalar* values, Vec target) const {
           v[e[2] + ((a >> 2) & 1)][e[1] + ((a >> 1) & 1)][e[0] + (a & 1)] += w[a] * value;
         }
       }
-  MUSCLE_EMG_PETSC(DMDAVecRestoreArray(dm, local_, &v));
+  MUSCLE_EMG_PETSC(DMDAVecRestoreArray(dm, local, &v));
+}
+
+void FiberToVolume::accumulate(const PetscScalar* values, Vec target) const {
+  DM dm = mesh_.volume_dm();
+  accumulate_into(values, local_);
   MUSCLE_EMG_PETSC(VecSet(target, 0.0));
   MUSCLE_EMG_PETSC(DMLocalToGlobalBegin(dm, local_, ADD_VALUES, target));
   MUSCLE_EMG_PETSC(DMLocalToGlobalEnd(dm, local_, ADD_VALUES, target));
+}
+
+void FiberToVolume::accumulate_local(Vec fiber_values, Vec local) const {
+  VecReadView f(fiber_values);
+  accumulate_into(f.data(), local);
 }
 
 void FiberToVolume::map(Vec fiber_values, Vec volume_values) const {

@@ -8,14 +8,16 @@ namespace muscle_emg {
 
 LeadFields::LeadFields(const MuscleMesh& mesh, const Electrodes& electrodes,
                        ExtracellularPotential& potential, const FiberToVolume& map, double rtol)
-    : map_(map) {
+    : map_(map), comm_(mesh.comm()) {
   DM dm = mesh.volume_dm();
   const double start = MPI_Wtime();
   PureNeumannSolver& solver = potential.solver();
   PetscVec e, g;
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, e.out()));
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, g.out()));
-  MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, volume_vm_.out()));
+  MUSCLE_EMG_PETSC(DMCreateLocalVector(dm, local_.out()));
+  MUSCLE_EMG_PETSC(VecGetSize(local_, &local_size_));
+  weights_.reserve(electrodes.size() * static_cast<std::size_t>(local_size_));
   for (std::size_t n = 0; n < electrodes.size(); ++n) {
     // r = e - m (1.e)/(1.m): the electrode made compatible with the zero-mean reference.
     electrodes.interpolation_vector(n, e);
@@ -28,6 +30,14 @@ LeadFields::LeadFields(const MuscleMesh& mesh, const Electrodes& electrodes,
     MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, l.out()));
     MUSCLE_EMG_PETSC(MatMult(potential.intracellular_matrix(), g, l));
     MUSCLE_EMG_PETSC(VecScale(l, -1.0));
+    // The sampling weights: W^-1 l with the ghost values (g serves as scratch).
+    MUSCLE_EMG_PETSC(VecPointwiseMult(g, l, map.inverse_weight()));
+    MUSCLE_EMG_PETSC(DMGlobalToLocalBegin(dm, g, INSERT_VALUES, local_));
+    MUSCLE_EMG_PETSC(DMGlobalToLocalEnd(dm, g, INSERT_VALUES, local_));
+    {
+      VecReadView w(local_);
+      weights_.insert(weights_.end(), w.data(), w.data() + w.size());
+    }
     raw_.push_back(l.get());
     leads_.push_back(std::move(l));
   }
@@ -43,9 +53,24 @@ std::vector<double> LeadFields::sample_volume(Vec volume_vm) const {
   return values;
 }
 
+void LeadFields::sample_partial(Vec fiber_vm, double* partial) const {
+  map_.accumulate_local(fiber_vm, local_);
+  VecReadView v(local_);
+  const double* x = v.data();
+  const auto n = static_cast<std::size_t>(local_size_);
+  for (std::size_t e = 0; e < leads_.size(); ++e) {
+    const double* w = weights_.data() + e * n;
+    double sum = 0.0;
+    for (std::size_t a = 0; a < n; ++a) sum += w[a] * x[a];
+    partial[e] = sum;
+  }
+}
+
 std::vector<double> LeadFields::sample(Vec fiber_vm) const {
-  map_.map(fiber_vm, volume_vm_);
-  return sample_volume(volume_vm_);
+  std::vector<double> values(leads_.size(), 0.0);
+  sample_partial(fiber_vm, values.data());
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, comm_);
+  return values;
 }
 
 }  // namespace muscle_emg

@@ -3,24 +3,29 @@
 /// The 3D EMG phase of a run: fiber directions (potential flow), the phi_e operator, the
 /// fiber-to-volume Vm map, the electrodes with their lead fields, and emg.h5.
 ///
-/// Two schedules on the splitting steps n (step dt):
-///   - electrode samples every `electrodes.interval` (a whole number of steps: n % stride
-///     == 0), from the lead fields (LeadFields): a dot product per electrode, no solve;
-///   - full phi_e solves every `volume.dt` (each on the nearest step; 0: none), for the
-///     pictures of volume.h5.
-/// Without electrodes there is no emg.h5; with neither electrodes nor full solves a run
-/// needs no EmgPhase at all (needed()).
+/// Two schedules on the splitting steps n (step dt), both run by the time loop:
+///   - electrode samples every `electrodes.interval`, a whole number of steps (sample_due(n):
+///     n % stride == 0), from the lead fields (LeadFields): a dot product per electrode, no
+///     solve and no communication; the per-rank shares are buffered and summed over ranks in
+///     one MPI_Allreduce, and written to emg.h5 in one collective write per dataset, every
+///     `block` samples and at flush() / close();
+///   - full phi_e solves every `volume.dt` (the loop's LoopState::next_solve; 0: none), for
+///     the pictures of volume.h5: solve_phi_e().
+/// Without electrodes there is no emg.h5; with neither electrodes nor full solves a run needs
+/// no EmgPhase at all (needed()).
 ///
-/// Time-varying state (what a checkpoint must keep to resume bit-for-bit, see docs/volume.md):
-/// phi_e (potential.phi_e(), the next solve's initial guess) and the rows of emg.h5 written so
-/// far. The schedules are functions of the step number (resume_at(n) recomputes them); the
-/// lead fields, operators and electrode sites are start-up state, recomputed on a restart.
+/// Time-varying state (what a checkpoint saves; docs/volume.md): phi_e (potential.phi_e(), the
+/// next full solve's initial guess) and emg.h5's rows. flush() first, so that no sample is
+/// left in the buffer; samples() counts the rows written. The sample schedule is a function of
+/// the step number. The lead fields, operators and electrode sites are start-up state,
+/// recomputed by a restart.
 
 #include <petscvec.h>
 
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "muscle_emg/io/emg_file.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
@@ -43,28 +48,29 @@ class EmgPhase {
   /// Whether a run needs the 3D part: electrodes to sample, or full solves for volume.h5.
   static bool needed(const VolumeParameters& volume, const ElectrodeParameters& electrodes);
 
-  /// Whether step n has work: an electrode sample or a full solve.
-  bool due(long n) const { return sample_due(n) || solve_due(n); }
+  /// Full solves every volume.dt (false with volume.dt 0).
+  bool full_solves() const { return full_solves_; }
+  bool has_electrodes() const { return leads_ != nullptr; }
+  /// Whether splitting step n records the electrodes.
   bool sample_due(long n) const { return leads_ && n % sample_stride_ == 0; }
-  bool solve_due(long n) const { return solve_ratio_ > 0.0 && n >= solve_step(next_solve_); }
 
-  /// Collective. The work of step n at `time` [ms] with the fibers' Vm [mV]: samples the
-  /// electrodes and/or solves phi_e as due. Returns true when phi_e was solved.
-  bool advance(long n, Vec fiber_vm, double time);
-  /// Recomputes the schedule counters for a run resumed after step n (done before step n + 1).
-  void resume_at(long n);
+  /// Collective. Projects the fibers' Vm [mV] onto the 3D mesh (volume_vm) and solves for
+  /// phi_e from the previous one.
+  void solve_phi_e(Vec fiber_vm);
+  /// Not collective until a block is full (then collective: call on every rank at the same
+  /// steps). Records the electrodes at `time` [ms] from the fibers' Vm [mV].
+  void sample(Vec fiber_vm, double time);
 
   /// One line for run.log: potential flow, electrodes and their sampling, lead-field cost, full solves.
   std::string describe() const;
-  /// Full solves every volume.dt (false with volume.dt 0).
-  bool full_solves() const { return solve_ratio_ > 0.0; }
-  bool has_electrodes() const { return leads_ != nullptr; }
-  /// Collective. Flushes emg.h5 (if any).
+  /// Collective. Writes the buffered samples and flushes emg.h5 (if any).
   void flush();
-  /// Collective. Closes emg.h5 (if any).
+  /// Collective. flush(), then closes emg.h5 (if any).
   void close();
-  /// The EMG figures of summary.json: electrodes, sampling, lead-field set-up cost per
-  /// electrode, cost per sample (max over ranks: collective).
+  /// Samples taken so far (written or buffered).
+  long samples() const { return samples_; }
+  /// The EMG figures of summary.json: electrodes, sampling rate, lead-field set-up cost per
+  /// electrode, cost per sample (max over ranks). Collective.
   nlohmann::json summary() const;
 
   PotentialFlow flow;
@@ -74,17 +80,19 @@ class EmgPhase {
   PetscVec volume_vm;  ///< the fibers' Vm projected onto the 3D nodes [mV] (of the latest full solve)
 
  private:
-  long solve_step(long k) const { return std::llround(static_cast<double>(k) * solve_ratio_); }
+  void write_buffer();  // collective: sums the buffered shares over ranks, appends them to emg.h5
 
+  static constexpr std::size_t block = 256;  // samples per reduction and write
   MPI_Comm comm_;
   std::unique_ptr<LeadFields> leads_;
   std::unique_ptr<EmgFile> file_;
+  bool full_solves_ = false;
   long sample_stride_ = 1;  // splitting steps per electrode sample
-  double solve_ratio_ = 0;  // volume.dt / dt (0: no full solves)
-  long next_solve_ = 0;     // index k of the next full solve, at step solve_step(k)
   double interval_ = 0.0;   // [ms]
+  double volume_dt_ = 0.0;  // [ms]
   long samples_ = 0;
-  double sample_seconds_ = 0.0;
+  std::vector<double> times_, partial_;  // buffered samples: times [T], this rank's shares [T x E]
+  double sample_seconds_ = 0.0, write_seconds_ = 0.0;
 };
 
 }  // namespace muscle_emg

@@ -30,9 +30,21 @@ class FiberToVolume {
   /// of volume_dm(), overwritten with the weighted averages.
   void map(Vec fiber_values, Vec volume_values) const;
 
+  /// Not collective. The rank's own part of the map before the sums over ranks and the
+  /// normalization: local[a] = sum over the owned fiber nodes f of w_fa value_f, into the
+  /// ghosted local Vec `local` of volume_dm() (overwritten). Summed over ranks
+  /// (DMLocalToGlobal ADD) and times inverse_weight() it is map(); so for a global u,
+  /// u . map(V) = sum over ranks of local . (inverse_weight() u, ghosted), with no
+  /// communication but the final sum (the lead fields' samples).
+  void accumulate_local(Vec fiber_values, Vec local) const;
+  /// 1 / sum_f w_fa per 3D node, 0 where no fiber node contributes (a global Vec of volume_dm()).
+  Vec inverse_weight() const { return inverse_weight_; }
+
  private:
   // Adds w_fa * value_f (value_f = 1 when `values` is null) of every owned fiber node into
-  // the global Vec `target` (zeroed first).
+  // the ghosted `local` (zeroed first).
+  void accumulate_into(const PetscScalar* values, Vec local) const;
+  // The same, summed over ranks into the global Vec `target`.
   void accumulate(const PetscScalar* values, Vec target) const;
 
   const MuscleMesh& mesh_;

@@ -15,10 +15,12 @@
 /// curved elements. A bipolar channel is the difference of two lead vectors, i.e. of two
 /// samples.
 ///
-/// Storage and cost: one Vec of volume_dm() per electrode (8 bytes per 3D node and electrode,
-/// not per fiber node: T^T l has as many entries as fiber nodes, 27x more at the paper's
-/// strides); a sample is one fiber-to-volume map of Vm plus one VecMDot (E local dot
-/// products and one MPI_Allreduce of E values).
+/// Storage and cost: per electrode the lead vector on the 3D nodes (8 bytes per 3D node, not
+/// per fiber node: T^T l has as many entries as fiber nodes, 10-27x more at the usual
+/// strides), kept in the ghosted local layout as W^-1 l (W the map's weight sums). A sample is
+/// the rank's own part of the fiber-to-volume accumulation (FiberToVolume::accumulate_local,
+/// no communication) and E local dot products: sample_partial() leaves the sum over ranks to
+/// the caller, who reduces many samples in one MPI_Allreduce (EmgPhase).
 
 #include <vector>
 
@@ -42,8 +44,10 @@ class LeadFields {
   /// Lead vector l of electrode n (a global Vec of volume_dm()) [mV per mV of v].
   Vec lead(std::size_t n) const { return leads_[n]; }
 
-  /// Collective. phi_e [mV] at every electrode from the fibers' Vm [mV] (a global Vec of
-  /// fiber_dm()), the same on every rank.
+  /// Not collective. This rank's share of every electrode's phi_e [mV] from the fibers' Vm
+  /// [mV] (a global Vec of fiber_dm()) into partial[0..size()): summed over ranks, the samples.
+  void sample_partial(Vec fiber_vm, double* partial) const;
+  /// Collective. phi_e [mV] at every electrode (sample_partial summed), the same on every rank.
   std::vector<double> sample(Vec fiber_vm) const;
   /// Collective. The same from Vm already on the 3D nodes (a global Vec of volume_dm()).
   std::vector<double> sample_volume(Vec volume_vm) const;
@@ -54,9 +58,12 @@ class LeadFields {
 
  private:
   const FiberToVolume& map_;
+  MPI_Comm comm_;
   std::vector<PetscVec> leads_;
-  std::vector<Vec> raw_;  // the same handles, for VecMDot
-  PetscVec volume_vm_;    // scratch for sample()
+  std::vector<Vec> raw_;         // the same handles, for VecMDot
+  std::vector<double> weights_;  // [electrode][ghosted local 3D node]: W^-1 l
+  PetscInt local_size_ = 0;      // ghosted local 3D nodes
+  PetscVec local_;               // ghosted scratch: the rank's part of the accumulated Vm
   double setup_seconds_ = 0.0;
   long setup_iterations_ = 0;
 };
