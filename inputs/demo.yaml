@@ -22,8 +22,8 @@ fibers:
 volume:
   stride_across: 3
   stride_along: 3
-  dt: 0.5 ms                # 2 kHz EMG
-  rtol: 1e-6                # changes the EMG by ~1e-4 mV of ~40 mV against 1e-8, a third fewer iterations
+  dt: 2.5 ms                # full phi_e solves for volume.h5 (pictures); the electrodes do not need them
+  rtol: 1e-6                # of those pictures
 tissue:
   layers:
     - name: fat
@@ -51,6 +51,7 @@ motor_units:
     - {time: 0 ms, level: 0 %}
     - {time: 50 ms, level: 100 %}
 electrodes:
+  interval: 48 us           # 20.8 kHz for needle and grid, sampled from lead fields (16 splitting steps)
   needles:
     - name: tip             # intramuscular, beside the innervation zone
       position: [0.05 cm, 0.05 cm, 1.3 cm]

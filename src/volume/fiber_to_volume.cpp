@@ -2,11 +2,43 @@
 
 #include <petscdmda.h>
 
-#include "muscle_emg/volume/trilinear_hexahedron.hpp"
+#include <algorithm>
+#include <vector>
 
 namespace muscle_emg {
 
+namespace {
+
+// One axis of the fiber-to-3D weights: fiber index i lies between 3D nodes i / s and
+// i / s + 1 (minus `first`, the first touched node) with the linear weights 1 - r / s and
+// r / s (r = i mod s; the second is 0 when r = 0 and is skipped). The product of the three
+// axes' weights is the trilinear weight of MuscleMesh::locate_fiber_node.
+struct AxisWeights {
+  PetscInt first = 0, count = 0;  // touched 3D nodes (indices without the layer offset)
+  std::vector<PetscInt> node;     // per fiber index in the box: its lower node - first
+  std::vector<double> upper;      // weight of the upper node
+
+  AxisWeights(PetscInt start, PetscInt n, PetscInt stride) {
+    if (n <= 0) return;
+    const PetscInt last = start + n - 1;
+    first = start / stride;
+    count = (last + stride - 1) / stride - first + 1;
+    for (PetscInt i = start; i <= last; ++i) {
+      node.push_back(i / stride - first);
+      upper.push_back(static_cast<double>(i % stride) / static_cast<double>(stride));
+    }
+  }
+};
+
+}  // namespace
+
 FiberToVolume::FiberToVolume(const MuscleMesh& mesh) : mesh_(mesh) {
+  const GridBox& b = mesh.fiber_box();
+  const PetscInt L = mesh.sizes().layer_elements;
+  const AxisWeights x(b.xs, b.nx, mesh.parameters().stride_across);
+  const AxisWeights y(b.ys, b.ny, mesh.parameters().stride_across);
+  const AxisWeights z(b.zs, b.nz, mesh.parameters().stride_along);
+  touched_ = {x.first + L, y.first + L, z.first, x.count, y.count, z.count};
   MUSCLE_EMG_PETSC(DMCreateLocalVector(mesh.volume_dm(), local_.out()));
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(mesh.volume_dm(), inverse_weight_.out()));
   accumulate(nullptr, inverse_weight_);
@@ -14,26 +46,60 @@ FiberToVolume::FiberToVolume(const MuscleMesh& mesh) : mesh_(mesh) {
   for (PetscInt n = 0; n < w.size(); ++n) w[n] = w[n] > 0.0 ? 1.0 / w[n] : 0.0;
 }
 
+void FiberToVolume::accumulate_touched(const PetscScalar* values, double* out) const {
+  // Sum factorization: x, then y, then z; each sweep 2 multiply-adds per value (about 3 per
+  // fiber node in all at stride 3, instead of 8 scattered ones).
+  const GridBox& b = mesh_.fiber_box();
+  const GridBox& t = touched_;
+  const AxisWeights x(b.xs, b.nx, mesh_.parameters().stride_across);
+  const AxisWeights y(b.ys, b.ny, mesh_.parameters().stride_across);
+  const AxisWeights z(b.zs, b.nz, mesh_.parameters().stride_along);
+  std::fill(out, out + t.count(), 0.0);
+  if (t.count() == 0) return;
+  sweep_x_.assign(static_cast<std::size_t>(b.nz * b.ny * t.nx), 0.0);
+  sweep_y_.assign(static_cast<std::size_t>(b.nz * t.ny * t.nx), 0.0);
+  auto split = [](double value, double upper, double* lower_node) {
+    lower_node[0] += (1.0 - upper) * value;
+    if (upper != 0.0) lower_node[1] += upper * value;  // the upper node may lie beyond the ghosts
+  };
+  std::size_t n = 0;
+  for (PetscInt k = 0; k < b.nz; ++k)
+    for (PetscInt j = 0; j < b.ny; ++j) {
+      double* row = sweep_x_.data() + (k * b.ny + j) * t.nx;
+      for (PetscInt i = 0; i < b.nx; ++i, ++n) split(values ? values[n] : 1.0, x.upper[i], row + x.node[i]);
+    }
+  for (PetscInt k = 0; k < b.nz; ++k)
+    for (PetscInt j = 0; j < b.ny; ++j) {
+      const double* row = sweep_x_.data() + (k * b.ny + j) * t.nx;
+      double* lower = sweep_y_.data() + (k * t.ny + y.node[j]) * t.nx;
+      const double u = y.upper[j];
+      for (PetscInt i = 0; i < t.nx; ++i) lower[i] += (1.0 - u) * row[i];
+      if (u != 0.0)
+        for (PetscInt i = 0; i < t.nx; ++i) lower[t.nx + i] += u * row[i];
+    }
+  const PetscInt plane = t.ny * t.nx;
+  for (PetscInt k = 0; k < b.nz; ++k) {
+    const double* slice = sweep_y_.data() + k * plane;
+    double* lower = out + z.node[k] * plane;
+    const double u = z.upper[k];
+    for (PetscInt i = 0; i < plane; ++i) lower[i] += (1.0 - u) * slice[i];
+    if (u != 0.0)
+      for (PetscInt i = 0; i < plane; ++i) lower[plane + i] += u * slice[i];
+  }
+}
+
 void FiberToVolume::accumulate_into(const PetscScalar* values, Vec local) const {
   DM dm = mesh_.volume_dm();
+  const GridBox& t = touched_;
+  std::vector<double> box(static_cast<std::size_t>(t.count()));
+  accumulate_touched(values, box.data());
   MUSCLE_EMG_PETSC(VecSet(local, 0.0));
   PetscScalar*** v = nullptr;
   MUSCLE_EMG_PETSC(DMDAVecGetArray(dm, local, &v));
-  const GridBox& b = mesh_.fiber_box();
-  PetscInt n = 0;
-  for (PetscInt k = b.zs; k < b.zs + b.nz; ++k)
-    for (PetscInt j = b.ys; j < b.ys + b.ny; ++j)
-      for (PetscInt i = b.xs; i < b.xs + b.nx; ++i, ++n) {
-        PetscInt e[3];
-        Point3 r;
-        mesh_.locate_fiber_node(i, j, k, e, r.data());
-        const auto w = trilinear::shape(r);
-        const double value = values ? values[n] : 1.0;
-        for (int a = 0; a < 8; ++a) {
-          if (w[a] == 0.0) continue;  // nodes off the element's ghost range stay untouched
-          v[e[2] + ((a >> 2) & 1)][e[1] + ((a >> 1) & 1)][e[0] + (a & 1)] += w[a] * value;
-        }
-      }
+  std::size_t n = 0;
+  for (PetscInt k = t.zs; k < t.zs + t.nz; ++k)
+    for (PetscInt j = t.ys; j < t.ys + t.ny; ++j)
+      for (PetscInt i = t.xs; i < t.xs + t.nx; ++i) v[k][j][i] = box[n++];
   MUSCLE_EMG_PETSC(DMDAVecRestoreArray(dm, local, &v));
 }
 
@@ -43,11 +109,6 @@ void FiberToVolume::accumulate(const PetscScalar* values, Vec target) const {
   MUSCLE_EMG_PETSC(VecSet(target, 0.0));
   MUSCLE_EMG_PETSC(DMLocalToGlobalBegin(dm, local_, ADD_VALUES, target));
   MUSCLE_EMG_PETSC(DMLocalToGlobalEnd(dm, local_, ADD_VALUES, target));
-}
-
-void FiberToVolume::accumulate_local(Vec fiber_values, Vec local) const {
-  VecReadView f(fiber_values);
-  accumulate_into(f.data(), local);
 }
 
 void FiberToVolume::map(Vec fiber_values, Vec volume_values) const {

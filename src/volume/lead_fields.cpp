@@ -1,6 +1,7 @@
 #include "muscle_emg/volume/lead_fields.hpp"
 
 #include <mpi.h>
+#include <petscdmda.h>
 
 #include "muscle_emg/util/error.hpp"
 
@@ -15,9 +16,12 @@ LeadFields::LeadFields(const MuscleMesh& mesh, const Electrodes& electrodes,
   PetscVec e, g;
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, e.out()));
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, g.out()));
-  MUSCLE_EMG_PETSC(DMCreateLocalVector(dm, local_.out()));
-  MUSCLE_EMG_PETSC(VecGetSize(local_, &local_size_));
-  weights_.reserve(electrodes.size() * static_cast<std::size_t>(local_size_));
+  PetscVec local;
+  MUSCLE_EMG_PETSC(DMCreateLocalVector(dm, local.out()));
+  const GridBox& t = map.touched();
+  touched_ = static_cast<std::size_t>(t.count());
+  weights_.reserve(electrodes.size() * touched_);
+  values_.resize(touched_);
   for (std::size_t n = 0; n < electrodes.size(); ++n) {
     // r = e - m (1.e)/(1.m): the electrode made compatible with the zero-mean reference.
     electrodes.interpolation_vector(n, e);
@@ -32,12 +36,14 @@ LeadFields::LeadFields(const MuscleMesh& mesh, const Electrodes& electrodes,
     MUSCLE_EMG_PETSC(VecScale(l, -1.0));
     // The sampling weights: W^-1 l with the ghost values (g serves as scratch).
     MUSCLE_EMG_PETSC(VecPointwiseMult(g, l, map.inverse_weight()));
-    MUSCLE_EMG_PETSC(DMGlobalToLocalBegin(dm, g, INSERT_VALUES, local_));
-    MUSCLE_EMG_PETSC(DMGlobalToLocalEnd(dm, g, INSERT_VALUES, local_));
-    {
-      VecReadView w(local_);
-      weights_.insert(weights_.end(), w.data(), w.data() + w.size());
-    }
+    MUSCLE_EMG_PETSC(DMGlobalToLocalBegin(dm, g, INSERT_VALUES, local));
+    MUSCLE_EMG_PETSC(DMGlobalToLocalEnd(dm, g, INSERT_VALUES, local));
+    const PetscScalar*** w = nullptr;
+    MUSCLE_EMG_PETSC(DMDAVecGetArrayRead(dm, local, &w));
+    for (PetscInt k = t.zs; k < t.zs + t.nz; ++k)
+      for (PetscInt j = t.ys; j < t.ys + t.ny; ++j)
+        for (PetscInt i = t.xs; i < t.xs + t.nx; ++i) weights_.push_back(w[k][j][i]);
+    MUSCLE_EMG_PETSC(DMDAVecRestoreArrayRead(dm, local, &w));
     raw_.push_back(l.get());
     leads_.push_back(std::move(l));
   }
@@ -54,10 +60,12 @@ std::vector<double> LeadFields::sample_volume(Vec volume_vm) const {
 }
 
 void LeadFields::sample_partial(Vec fiber_vm, double* partial) const {
-  map_.accumulate_local(fiber_vm, local_);
-  VecReadView v(local_);
-  const double* x = v.data();
-  const auto n = static_cast<std::size_t>(local_size_);
+  {
+    VecReadView vm(fiber_vm);
+    map_.accumulate_touched(vm.data(), values_.data());
+  }
+  const double* x = values_.data();
+  const std::size_t n = touched_;
   for (std::size_t e = 0; e < leads_.size(); ++e) {
     const double* w = weights_.data() + e * n;
     double sum = 0.0;

@@ -18,9 +18,9 @@
 /// Storage and cost: per electrode the lead vector on the 3D nodes (8 bytes per 3D node, not
 /// per fiber node: T^T l has as many entries as fiber nodes, 10-27x more at the usual
 /// strides), kept in the ghosted local layout as W^-1 l (W the map's weight sums). A sample is
-/// the rank's own part of the fiber-to-volume accumulation (FiberToVolume::accumulate_local,
-/// no communication) and E local dot products: sample_partial() leaves the sum over ranks to
-/// the caller, who reduces many samples in one MPI_Allreduce (EmgPhase).
+/// the rank's own part of the fiber-to-volume accumulation (FiberToVolume::accumulate_touched,
+/// sum-factorized, no communication) and E dot products over the 3D nodes it touches: sample_partial() leaves
+/// the sum over ranks to the caller, who reduces many samples in one MPI_Allreduce (EmgPhase).
 
 #include <vector>
 
@@ -60,10 +60,10 @@ class LeadFields {
   const FiberToVolume& map_;
   MPI_Comm comm_;
   std::vector<PetscVec> leads_;
-  std::vector<Vec> raw_;         // the same handles, for VecMDot
-  std::vector<double> weights_;  // [electrode][ghosted local 3D node]: W^-1 l
-  PetscInt local_size_ = 0;      // ghosted local 3D nodes
-  PetscVec local_;               // ghosted scratch: the rank's part of the accumulated Vm
+  std::vector<Vec> raw_;                // the same handles, for VecMDot
+  std::vector<double> weights_;         // [electrode][3D node of map.touched()]: W^-1 l
+  std::size_t touched_ = 0;             // 3D nodes in map.touched()
+  mutable std::vector<double> values_;  // scratch: the rank's part of the accumulated Vm
   double setup_seconds_ = 0.0;
   long setup_iterations_ = 0;
 };
