@@ -133,8 +133,8 @@ void Simulation::build_motor_units() {
   const std::string& dir = run_parameters_.directory;
   write_motor_units_h5(dir + "/motor_units.h5", *motor_units_, mesh_->geometry(), comm_);
   write_firings_csv(dir + "/firings.csv", motor_units_->firing_times(), comm_);
-  log_->info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv",
-                         motor_units_->pool().count()));
+  for (const std::string& line : motor_units_->census_report()) log_->info(line);
+  log_->info("motor units: ground truth in motor_units.h5 and firings.csv");
 }
 
 // The fibers: stimuli scheduled on each rank's own nodes, all nodes at rest at t = 0; motor

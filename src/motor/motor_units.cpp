@@ -1,5 +1,7 @@
 #include "muscle_emg/motor/motor_units.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <tuple>
 
@@ -149,6 +151,42 @@ std::vector<StimulationEvent> MotorUnits::events_between(double t0, double t1) c
     return std::tie(a.time, a.mu, a.j, a.i) < std::tie(b.time, b.mu, b.j, b.i);
   });
   return events;
+}
+
+MotorUnits::Census MotorUnits::census() const {
+  Census c;
+  c.units = pool_.count();
+  for (int m = 0; m < c.units; ++m) {
+    const bool fibers = pool_.fiber_counts()[static_cast<std::size_t>(m)] > 0;
+    const bool fires = !firing_times_[static_cast<std::size_t>(m)].empty();
+    c.with_fibers += fibers;
+    c.firing += fires;
+    c.firing_with_fibers += fibers && fires;
+    if (!fibers) c.without_fibers.push_back(m);
+  }
+  return c;
+}
+
+std::vector<std::string> MotorUnits::census_report() const {
+  const Census c = census();
+  const char* why =
+      parameters_.source == FiringSource::recruitment ? "the excitation recruits" : "the firing file fires";
+  std::vector<std::string> lines{
+      fmt::format("motor units: {} MUs, {} with fibers; {} {} ({} of them with fibers)", c.units,
+                  c.with_fibers, why, c.firing, c.firing_with_fibers)};
+  if (!c.without_fibers.empty()) {
+    std::string list;
+    for (std::size_t n = 0; n < c.without_fibers.size() && n < 20; ++n)
+      list += (n ? ", " : "") + std::to_string(c.without_fibers[n]);
+    if (c.without_fibers.size() > 20) list += ", ...";
+    lines.push_back(fmt::format(
+        "warning: {} of {} motor units have no fiber (MU {}): {} fibers are too few for the territories of "
+        "{} units; their firings stimulate nothing and add no EMG (motor_units.h5: fiber_count 0; plots draw "
+        "them grey). More fibers (fibers.count_x/count_y) or fewer units (motor_units.count) give each unit "
+        "fibers.",
+        c.without_fibers.size(), c.units, list, columns().fibers_x * columns().fibers_y, c.units));
+  }
+  return lines;
 }
 
 }  // namespace muscle_emg

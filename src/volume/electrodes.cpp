@@ -34,7 +34,7 @@ void ElectrodeParameters::declare(ParameterRegistry& r) {
   r.real("electrodes.interval", Dimension::time, 0.05, Range::positive(),
          "Time between electrode samples, a multiple of fiber.dt_splitting (the default 0.05 ms, 20 kHz, "
          "becomes the longest multiple within it); sampled from lead fields, independent of volume.dt.");
-  r.real("electrodes.rtol", Dimension::none, 1e-10, Range::between(1e-14, 1e-4),
+  r.real("electrodes.rtol", Dimension::none, 1e-8, Range::between(1e-14, 1e-4),
          "Relative tolerance of the lead-field solves (one per electrode at start-up).");
 }
 

@@ -13,9 +13,11 @@ LeadFields::LeadFields(const MuscleMesh& mesh, const Electrodes& electrodes,
   DM dm = mesh.volume_dm();
   const double start = MPI_Wtime();
   PureNeumannSolver& solver = potential.solver();
-  PetscVec e, g;
+  PetscVec e, g, scaled;  // g: zero for the first electrode
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, e.out()));
+  MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, scaled.out()));
   MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, g.out()));
+  MUSCLE_EMG_PETSC(VecSet(g, 0.0));
   PetscVec local;
   MUSCLE_EMG_PETSC(DMCreateLocalVector(dm, local.out()));
   const GridBox& t = map.touched();
@@ -28,16 +30,17 @@ LeadFields::LeadFields(const MuscleMesh& mesh, const Electrodes& electrodes,
     PetscScalar weight = 0.0;
     MUSCLE_EMG_PETSC(VecSum(e, &weight));
     MUSCLE_EMG_PETSC(VecAXPY(e, -weight / solver.volume(), solver.mass()));
-    MUSCLE_EMG_PETSC(VecSet(g, 0.0));
+    // g starts from the previous electrode's (a neighbour on a grid): away from both electrodes
+    // the two lead fields are alike, which saves iterations.
     setup_iterations_ += solver.solve(e, g, rtol);
     PetscVec l;
     MUSCLE_EMG_PETSC(DMCreateGlobalVector(dm, l.out()));
     MUSCLE_EMG_PETSC(MatMult(potential.intracellular_matrix(), g, l));
     MUSCLE_EMG_PETSC(VecScale(l, -1.0));
-    // The sampling weights: W^-1 l with the ghost values (g serves as scratch).
-    MUSCLE_EMG_PETSC(VecPointwiseMult(g, l, map.inverse_weight()));
-    MUSCLE_EMG_PETSC(DMGlobalToLocalBegin(dm, g, INSERT_VALUES, local));
-    MUSCLE_EMG_PETSC(DMGlobalToLocalEnd(dm, g, INSERT_VALUES, local));
+    // The sampling weights: W^-1 l with the ghost values.
+    MUSCLE_EMG_PETSC(VecPointwiseMult(scaled, l, map.inverse_weight()));
+    MUSCLE_EMG_PETSC(DMGlobalToLocalBegin(dm, scaled, INSERT_VALUES, local));
+    MUSCLE_EMG_PETSC(DMGlobalToLocalEnd(dm, scaled, INSERT_VALUES, local));
     const PetscScalar*** w = nullptr;
     MUSCLE_EMG_PETSC(DMDAVecGetArrayRead(dm, local, &w));
     for (PetscInt k = t.zs; k < t.zs + t.nz; ++k)

@@ -87,6 +87,16 @@ class MotorUnits {
   /// by time, then MU, then j, then i. Not collective.
   std::vector<StimulationEvent> events_between(double t0, double t1) const;
 
+  /// Which units can produce EMG: those with fibers, those that fire in the run (the
+  /// excitation recruits them, or the firing file lists them), and both (replicated).
+  struct Census {
+    int units = 0, with_fibers = 0, firing = 0, firing_with_fibers = 0;
+    std::vector<int> without_fibers;  ///< units with no fiber: their firings stimulate nothing
+  };
+  Census census() const;
+  /// The census as lines for run.log; a "warning:" line when units have no fiber.
+  std::vector<std::string> census_report() const;
+
  private:
   struct LocalFiber {
     PetscInt i, j, k;

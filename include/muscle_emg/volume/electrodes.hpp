@@ -43,7 +43,7 @@ struct ElectrodeParameters {
   std::vector<Needle> needles;
   std::vector<Grid> grids;
   double interval = 0.05;  ///< time between electrode samples [ms] (a multiple of the splitting step)
-  double rtol = 1e-10;     ///< relative tolerance of the lead-field solves
+  double rtol = 1e-8;      ///< relative tolerance of the lead-field solves
 
   std::size_t size() const;
   static void declare(ParameterRegistry& registry);

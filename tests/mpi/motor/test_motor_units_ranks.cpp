@@ -171,3 +171,37 @@ TEST_CASE("motor_units.h5 holds the MU of each fiber in natural order and the fi
     }();
   CHECK(test::sum_over_ranks(bad) == 0);
 }
+
+TEST_CASE("the census counts units with fibers and firing units, the same on any ranks", "[motor][mpi]") {
+  // 7 x 7 fibers for 100 units: many units get no fiber (the issue's case).
+  MeshParameters m = mesh_parameters({0, 0, 0});
+  m.fibers_x = m.fibers_y = 7;
+  m.requested = test::ranks() == 1 ? Decomposition{1, 1, 1} : Decomposition{2, 1, 1};
+  MotorUnitParameters p = motor_parameters();
+  p.pool.count = 100;
+  const MuscleMesh mesh(m, PETSC_COMM_WORLD);
+  const MotorUnits units(p, FiberColumns::of(mesh), 300.0, PETSC_COMM_WORLD);
+  const MotorUnits::Census c = units.census();
+  // Independently: units that own a fiber, from a one-rank pool over the whole grid.
+  const MotorUnits reference(p, whole(m), 300.0, PETSC_COMM_SELF);
+  std::vector<bool> has(100, false);
+  for (PetscInt j = 0; j < 7; ++j)
+    for (PetscInt i = 0; i < 7; ++i)
+      has[static_cast<std::size_t>(reference.pool().motor_unit_of(i, j))] = true;
+  int with = 0, firing = 0, both = 0;
+  for (int u = 0; u < 100; ++u) {
+    const bool fires = !reference.firing_times()[static_cast<std::size_t>(u)].empty();
+    with += has[static_cast<std::size_t>(u)];
+    firing += fires;
+    both += fires && has[static_cast<std::size_t>(u)];
+  }
+  CHECK(c.units == 100);
+  CHECK(c.with_fibers == with);
+  CHECK(c.with_fibers < 50);
+  CHECK(c.firing == firing);
+  CHECK(c.firing_with_fibers == both);
+  CHECK(static_cast<int>(c.without_fibers.size()) == 100 - with);
+  const auto lines = units.census_report();
+  REQUIRE(lines.size() == 2);
+  CHECK(lines[1].rfind("warning: ", 0) == 0);
+}
