@@ -8,6 +8,8 @@ rm -rf "$work" && mkdir -p "$work"
   --set simulation.end_time=2.4ms --set output.interval=0.096ms --set volume.dt=0.096ms \
   --set electrodes.interval=0.048ms --set volume.rtol=1e-10 >/dev/null
 /usr/bin/python3 "$src/tests/system/emg/check_emg.py" "$work/run"
-/usr/bin/python3 "$src/scripts/plot_emg.py" "$work/run" --output "$work/run/emg.png" >/dev/null
+/usr/bin/python3 "$src/scripts/plot_emg.py" "$work/run" >/dev/null
 test "$(stat -c %s "$work/run/emg.png")" -gt 10000
 echo "plot: $work/run/emg.png"
+/usr/bin/python3 "$src/scripts/emg_outputs.py" "$work/run" --window 0.2 1.0 >/dev/null
+/usr/bin/python3 "$src/tests/system/emg/check_researcher_outputs.py" "$work/run"

@@ -1,0 +1,201 @@
+#!/usr/bin/python3
+"""What an EMG researcher looks at first, from a run's emg.h5 and its ground truth.
+
+emg_outputs.py DIR [--window BEFORE AFTER] [--no-plots]
+
+Writes into DIR (docs/output.md describes every field):
+  muaps.h5        MUAP templates: each motor unit's potential at every channel, the
+                  spike-triggered average over its ground-truth firings (motor_units.h5 or
+                  firings.csv) in a window [-BEFORE, AFTER] ms around each firing (default
+                  1 and 10 ms); a unit that fired once has its single response. Units without
+                  fibers or without a complete window get NaN and count 0.
+  muaps/unit_NNN.png  a grid of small plots per unit (the grid's rows x columns, and the needles)
+  emg_decomposition.mat   for decomposition tools, in the DEMUSE layout that openhdemg and
+                  similar tools import (MATLAB v5): SIG (rows x columns cell of 1 x samples
+                  channel signals [mV]), fsamp [Hz], signal_length, MUPulses (1 x units cell of
+                  1-based sample indices of the ground-truth discharges), IPTs (units x samples,
+                  1 at each discharge: the ground-truth pulse trains), ref_signal (zeros), and
+                  the layout: grid_rows, grid_columns, grid_spacing_mm, grid_orientation_deg,
+                  grid_face, montage, channel_position_cm (channels x 3), needle_names,
+                  needle_signals (needles x samples), unit_fiber_count.
+  emg_decomposition.h5    the same fields as plain HDF5 (SIG as [rows, columns, samples],
+                  MUPulses as /MUPulses/<unit> 0-based sample indices, IPTs as a dense array).
+The first grid of the run is exported (a run with several grids: --grid G).
+"""
+import argparse
+import json
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_raster import load_firings  # noqa: E402
+
+
+def load_run(directory, grid=0):
+    """Signals, times and layout of emg.h5, firings and fiber counts of the ground truth."""
+    run = {}
+    with h5py.File(os.path.join(directory, "emg.h5"), "r") as f:
+        run["time"] = f["time"][()]
+        run["phi"] = f["phi_e"][()]  # [T, E]
+        run["grid_of"] = f["electrodes/grid"][()]
+        run["row"], run["column"] = f["electrodes/row"][()], f["electrodes/column"][()]
+        run["position"] = f["electrodes/position"][()]
+        run["needle_names"] = [n for n in f.attrs.get("needle_names", b"").decode().split(",") if n]
+        run["grid_names"] = [n for n in f.attrs.get("grid_names", b"").decode().split(",") if n]
+        run["grid_faces"] = [n for n in f.attrs.get("grid_faces", b"").decode().split(",") if n]
+    summary = json.load(open(os.path.join(directory, "summary.json")))
+    grids = summary["scenario"].get("electrodes", {}).get("grids", [])
+    run["grid"] = grids[grid] if grid < len(grids) else None
+    run["grid_index"] = grid
+    run["interval"] = float(np.median(np.diff(run["time"]))) if len(run["time"]) > 1 else 1.0
+    run["firings"] = load_firings(directory)
+    counts = None
+    mu_h5 = os.path.join(directory, "motor_units.h5")
+    if os.path.exists(mu_h5):
+        with h5py.File(mu_h5, "r") as f:
+            counts = f["motor_units/fiber_count"][()]
+    run["fiber_count"] = counts if counts is not None else np.ones(len(run["firings"]), int)
+    return run
+
+
+def firing_samples(run, unit):
+    """Sample indices (0-based, nearest sample) of a unit's firings within the record."""
+    t0, dt, T = run["time"][0], run["interval"], len(run["time"])
+    idx = np.rint((np.asarray(run["firings"][unit]) - t0) / dt).astype(int)
+    return idx[(idx >= 0) & (idx < T)]
+
+
+def muap_templates(run, before, after):
+    """Spike-triggered averages [units, window, E], the firings used per unit, window offsets [ms]."""
+    dt = run["interval"]
+    lo, hi = int(round(before / dt)), int(round(after / dt))
+    phi, T = run["phi"], len(run["time"])
+    units = len(run["firings"])
+    templates = np.full((units, lo + hi + 1, phi.shape[1]), np.nan)
+    used = np.zeros(units, int)
+    for u in range(units):
+        if run["fiber_count"][u] == 0:
+            continue
+        starts = [s for s in firing_samples(run, u) if s - lo >= 0 and s + hi < T]
+        if starts:
+            templates[u] = np.mean([phi[s - lo:s + hi + 1] for s in starts], axis=0)
+            used[u] = len(starts)
+    return templates, used, np.arange(-lo, hi + 1) * dt
+
+
+def write_muaps(directory, run, templates, used, offsets):
+    with h5py.File(os.path.join(directory, "muaps.h5"), "w") as f:
+        f["templates"] = templates
+        f["templates"].attrs["units"] = "mV"
+        f["templates"].attrs["layout"] = "[unit, sample of the window, electrode as in emg.h5]"
+        f["window_time"] = offsets
+        f["window_time"].attrs["units"] = "ms after the firing"
+        f["firings_used"] = used
+        f["fiber_count"] = np.asarray(run["fiber_count"])
+        f.attrs["method"] = "spike-triggered average over the ground-truth firings (single response if one)"
+
+
+def export(directory, run):
+    """The DEMUSE-layout .mat and its HDF5 twin; returns the dict written."""
+    g = run["grid_index"]
+    T = len(run["time"])
+    fsamp = 1e3 / run["interval"]
+    sel = np.flatnonzero(run["grid_of"] == g)
+    grid = run["grid"] or {}
+    R = int(grid.get("rows", 0)) if sel.size else 0
+    C = int(grid.get("columns", 0)) if sel.size else 0
+    sig = np.zeros((R, C, T))
+    for e in sel:
+        sig[run["row"][e], run["column"][e]] = run["phi"][:, e]
+    pulses = [firing_samples(run, u) for u in range(len(run["firings"]))]
+    ipts = np.zeros((len(pulses), T))
+    for u, p in enumerate(pulses):
+        ipts[u, p] = 1.0
+    needles = np.flatnonzero(run["grid_of"] < 0)
+    fields = dict(fsamp=fsamp, signal_length=T, ref_signal=np.zeros(T), IPTs=ipts,
+                  grid_rows=R, grid_columns=C, grid_spacing_mm=10.0 * float(grid.get("spacing", 0.0)),
+                  grid_orientation_deg=float(grid.get("orientation", 0.0)), grid_face=grid.get("face", ""),
+                  montage=grid.get("montage", "monopolar"), channel_position_cm=run["position"][sel],
+                  needle_names=",".join(run["needle_names"]), needle_signals=run["phi"][:, needles].T,
+                  unit_fiber_count=np.asarray(run["fiber_count"], float), time_ms=run["time"])
+    import scipy.io
+    mat = dict(fields)
+    sig_cell = np.empty((R, C), dtype=object)
+    for r in range(R):
+        for c in range(C):
+            sig_cell[r, c] = sig[r, c][np.newaxis, :]
+    mat["SIG"] = sig_cell
+    pulse_cell = np.empty((1, len(pulses)), dtype=object)
+    for u, p in enumerate(pulses):
+        pulse_cell[0, u] = (p + 1).astype(float)[np.newaxis, :]  # MATLAB: 1-based
+    mat["MUPulses"] = pulse_cell
+    scipy.io.savemat(os.path.join(directory, "emg_decomposition.mat"), mat, format="5")
+    with h5py.File(os.path.join(directory, "emg_decomposition.h5"), "w") as f:
+        for k, v in fields.items():
+            f[k] = v
+        f["SIG"] = sig
+        for u, p in enumerate(pulses):
+            f[f"MUPulses/{u}"] = p
+        f.attrs["MUPulses"] = "0-based sample indices here; 1-based in the .mat"
+    return fields
+
+
+def plot_muaps(directory, run, templates, used, offsets):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    out = os.path.join(directory, "muaps")
+    os.makedirs(out, exist_ok=True)
+    g = run["grid_index"]
+    sel = np.flatnonzero(run["grid_of"] == g)
+    needles = np.flatnonzero(run["grid_of"] < 0)
+    R = int(run["row"][sel].max()) + 1 if sel.size else 0
+    C = int(run["column"][sel].max()) + 1 if sel.size else 0
+    written = []
+    for u in np.flatnonzero(used):
+        cols = max(C, 1) + (1 if needles.size else 0)
+        fig, axes = plt.subplots(max(R, 1), cols, figsize=(1.3 * cols + 0.5, 0.9 * max(R, 1) + 0.8),
+                                 sharex=True, sharey=True, squeeze=False)
+        for ax in axes.flat:
+            ax.axis("off")
+        for e in sel:
+            ax = axes[run["row"][e], run["column"][e]]
+            ax.plot(offsets, templates[u, :, e], lw=0.8)
+        for n, e in enumerate(needles[:max(R, 1)]):
+            ax = axes[n, cols - 1]
+            ax.plot(offsets, templates[u, :, e], lw=0.8, color="C3")
+            ax.set_title(f"needle {run['needle_names'][n] if n < len(run['needle_names']) else n}", fontsize=6)
+        span = np.nanmax(np.abs(templates[u]))
+        fig.suptitle(f"MU {u}: template over {used[u]} firing(s), {run['fiber_count'][u]} fibers; "
+                     f"rows along the fibers, y range +-{span:.3g} mV, x {offsets[0]:.3g}..{offsets[-1]:.3g} ms",
+                     fontsize=7)
+        path = os.path.join(out, f"unit_{u:03d}.png")
+        fig.savefig(path, dpi=90)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("directory", help="a run's output directory (emg.h5, summary.json, motor_units.h5)")
+    parser.add_argument("--window", nargs=2, type=float, default=(1.0, 10.0), metavar=("BEFORE", "AFTER"),
+                        help="MUAP window around each firing [ms]")
+    parser.add_argument("--grid", type=int, default=0, help="grid to export (default the first)")
+    parser.add_argument("--no-plots", action="store_true", help="only muaps.h5 and the exports")
+    args = parser.parse_args(argv)
+    run = load_run(args.directory, args.grid)
+    templates, used, offsets = muap_templates(run, *args.window)
+    write_muaps(args.directory, run, templates, used, offsets)
+    export(args.directory, run)
+    plots = [] if args.no_plots else plot_muaps(args.directory, run, templates, used, offsets)
+    print(f"muaps.h5: {int(np.count_nonzero(used))} of {len(used)} units with templates; emg_decomposition.mat/.h5; "
+          f"{len(plots)} MUAP plots in {os.path.join(args.directory, 'muaps')}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,76 @@
+"""check_researcher_outputs.py DIR: the outputs of scripts/emg_outputs.py for the demo run of
+test_emg.sh read back as simulated, and the physics a researcher expects to see:
+- emg_decomposition.mat (read with scipy.io.loadmat, as decomposition tools do) and
+  emg_decomposition.h5 hold emg.h5's grid signals per (row, column), the sampling rate of
+  emg.h5's times, the grid layout of the scenario, and each unit's ground-truth firings
+  (motor_units.h5) as sample indices (1-based in the .mat);
+- muaps.h5: a unit's template is the mean of the windows after its firings in emg.h5
+  (recomputed here from the raw signals);
+- a bipolar channel over the innervation zone (z = L/2, between rows 3 and 4 of the 8-row
+  grid centred there) is smaller than the channels beside it: action potentials leave the
+  zone symmetrically in both directions, so the two electrodes over it see nearly the same.
+"""
+import json
+import os
+import sys
+
+import h5py
+import numpy as np
+import scipy.io
+
+run = sys.argv[1]
+sc = json.load(open(os.path.join(run, "summary.json")))["scenario"]
+grid = sc["electrodes"]["grids"][0]
+R, C = grid["rows"], grid["columns"]
+with h5py.File(os.path.join(run, "emg.h5"), "r") as f:
+    t, phi = f["time"][()], f["phi_e"][()]
+    g_phi, g_bip = f["grids/0/phi_e"][()], f["grids/0/bipolar"][()]
+with h5py.File(os.path.join(run, "motor_units.h5"), "r") as f:
+    ft, off = f["firings/time"][()], f["firings/offsets"][()]
+    fiber_count = f["motor_units/fiber_count"][()]
+firings = [ft[off[u]:off[u + 1]] for u in range(len(off) - 1)]
+dt = t[1] - t[0]
+assert np.allclose(np.diff(t), dt, atol=1e-9)
+
+mat = scipy.io.loadmat(os.path.join(run, "emg_decomposition.mat"))
+assert abs(float(mat["fsamp"].squeeze()) - 1e3 / dt) < 1e-6 * 1e3 / dt
+assert int(mat["signal_length"].squeeze()) == len(t)
+assert mat["SIG"].shape == (R, C)
+for r in range(R):
+    for c in range(C):
+        assert np.array_equal(mat["SIG"][r, c].ravel(), g_phi[:, r, c]), (r, c)
+assert int(mat["grid_rows"].squeeze()) == R and int(mat["grid_columns"].squeeze()) == C
+assert abs(float(mat["grid_spacing_mm"].squeeze()) - 10 * grid["spacing"]) < 1e-12
+assert str(mat["grid_face"].squeeze()) == grid["face"] and str(mat["montage"].squeeze()) == grid["montage"]
+pulses = mat["MUPulses"]
+assert pulses.shape == (1, len(firings))
+for u, times in enumerate(firings):
+    expected = np.rint((times[(times >= t[0]) & (times <= t[-1] + 0.5 * dt)] - t[0]) / dt).astype(int) + 1
+    assert np.array_equal(pulses[0, u].ravel().astype(int), expected), (u, pulses[0, u], expected)
+    assert np.array_equal(np.flatnonzero(mat["IPTs"][u]) + 1, expected)
+assert np.array_equal(mat["unit_fiber_count"].ravel(), fiber_count)
+with h5py.File(os.path.join(run, "emg_decomposition.h5"), "r") as f:
+    assert np.array_equal(f["SIG"][()], np.moveaxis(g_phi, 0, -1))
+    assert all(np.array_equal(f[f"MUPulses/{u}"][()] + 1, pulses[0, u].ravel()) for u in range(len(firings)))
+    assert abs(f["fsamp"][()] - 1e3 / dt) < 1e-6 * 1e3 / dt
+
+with h5py.File(os.path.join(run, "muaps.h5"), "r") as f:
+    templates, used, window = f["templates"][()], f["firings_used"][()], f["window_time"][()]
+lo = int(round(-window[0] / dt))
+checked = 0
+for u, times in enumerate(firings):
+    starts = [int(s) for s in np.rint((times - t[0]) / dt) if s - lo >= 0 and s - lo + len(window) <= len(t)]
+    if fiber_count[u] == 0 or not starts:
+        assert used[u] == 0 and np.all(np.isnan(templates[u]))
+        continue
+    expected = np.mean([phi[s - lo:s - lo + len(window)] for s in starts], axis=0)
+    assert used[u] == len(starts) and np.allclose(templates[u], expected, rtol=0, atol=1e-12), u
+    checked += 1
+assert checked > 0, "no unit has a MUAP template"
+
+rms = np.sqrt(np.mean((g_bip - g_bip.mean(axis=0)) ** 2, axis=0))  # [R-1, C]
+over = rms[R // 2 - 1].mean()  # rows R/2 - 1 and R/2 straddle the zone at the grid centre
+beside = min(rms[R // 2 - 2].mean(), rms[R // 2].mean())
+assert over < 0.8 * beside, f"bipolar RMS over the innervation zone {over} mV, beside it {beside} mV"
+print(f"export round-trips ({len(t)} samples at {1e3 / dt:.0f} Hz, {R} x {C} grid, {len(firings)} units); "
+      f"{checked} MUAP templates; bipolar RMS over the innervation zone {over:.3g} mV < beside {beside:.3g} mV")
