@@ -50,9 +50,8 @@ motor_units:
   excitation:
     - {time: 0 ms, level: 0 %}
     - {time: 50 ms, level: 100 %}
-electrodes:
-  interval: 48 us           # 20.8 kHz for needle and grid, sampled from lead fields (16 splitting steps)
-  needles:
+electrodes:                 # sampled from lead fields every electrodes.interval: by default 48 us
+  needles:                  # (20.8 kHz, the longest whole number of 3 us splitting steps within 50 us)
     - name: tip             # intramuscular, beside the innervation zone
       position: [0.05 cm, 0.05 cm, 1.3 cm]
   grids:

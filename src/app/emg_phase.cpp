@@ -14,7 +14,8 @@ bool EmgPhase::needed(const VolumeParameters& volume, const ElectrodeParameters&
 }
 
 EmgPhase::EmgPhase(const MuscleMesh& mesh, const VolumeParameters& volume,
-                   const ElectrodeParameters& electrode_parameters, const std::string& dir, double dt)
+                   const ElectrodeParameters& electrode_parameters, const std::string& dir, double dt,
+                   long resume_samples)
     : flow(mesh),
       potential(mesh, volume, flow.directions()),
       to_volume(mesh),
@@ -28,7 +29,8 @@ EmgPhase::EmgPhase(const MuscleMesh& mesh, const VolumeParameters& volume,
   MUSCLE_EMG_PETSC(VecSet(volume_vm, 0.0));
   if (electrodes.size() > 0) {
     leads_ = std::make_unique<LeadFields>(mesh, electrodes, potential, to_volume, electrode_parameters.rtol);
-    file_ = std::make_unique<EmgFile>(dir + "/emg.h5", electrodes, mesh.comm());
+    file_ = std::make_unique<EmgFile>(dir + "/emg.h5", electrodes, mesh.comm(), resume_samples);
+    samples_ = std::max(0L, resume_samples);
   }
 }
 

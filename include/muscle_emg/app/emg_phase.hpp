@@ -41,9 +41,11 @@ namespace muscle_emg {
 /// Built once per run. Collective over the mesh's communicator.
 class EmgPhase {
  public:
-  /// `dt`: the splitting step [ms]. Creates `dir`/emg.h5 when there are electrodes.
+  /// `dt`: the splitting step [ms]. Creates `dir`/emg.h5 when there are electrodes; with
+  /// `resume_samples` >= 0 continues the emg.h5 of an earlier run from that many samples.
   EmgPhase(const MuscleMesh& mesh, const VolumeParameters& volume,
-           const ElectrodeParameters& electrode_parameters, const std::string& dir, double dt);
+           const ElectrodeParameters& electrode_parameters, const std::string& dir, double dt,
+           long resume_samples = -1);
 
   /// Whether a run needs the 3D part: electrodes to sample, or full solves for volume.h5.
   static bool needed(const VolumeParameters& volume, const ElectrodeParameters& electrodes);
@@ -69,6 +71,8 @@ class EmgPhase {
   void close();
   /// Samples taken so far (written or buffered).
   long samples() const { return samples_; }
+  /// Samples in emg.h5 (after flush(): all of them; 0 without electrodes), for a checkpoint.
+  long written_samples() const { return file_ ? static_cast<long>(file_->samples()) : 0; }
   /// The EMG figures of summary.json: electrodes, sampling rate, lead-field set-up cost per
   /// electrode, cost per sample (max over ranks). Collective.
   nlohmann::json summary() const;
