@@ -368,8 +368,8 @@ void Simulation::build_motor_units() {
   const std::string& dir = run_parameters_.directory;
   write_motor_units_h5(dir + "/motor_units.h5", *motor_units_, *mesh_, comm_);
   write_firings_csv(dir + "/firings.csv", motor_units_->firing_times(), comm_);
-  log_->info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv",
-                         motor_units_->pool().count()));
+  for (const std::string& line : motor_units_->census_report()) log_->info(line);
+  log_->info("motor units: ground truth in motor_units.h5 and firings.csv");
 }
 
 // The fibers: stimuli scheduled on each rank's own nodes, all nodes at rest at t = 0; motor
@@ -388,12 +388,15 @@ void Simulation::build_fibers() {
 }
 
 void Simulation::build_emg() {
+  if (!EmgPhase::needed(volume_parameters_, electrode_parameters_)) {
+    log_->info("3D: off (volume.dt 0 and no electrodes)");
+    return;
+  }
   auto scope = timer_->scope("3D");
   const long emg_samples = restart_dir_.empty() ? -1 : checkpoint_.at("outputs").at("emg").get<long>();
-  emg_ = std::make_unique<EmgPhase>(*mesh_, volume_parameters_, electrode_parameters_,
-                                    run_parameters_.directory, emg_samples);
-  log_->info(fmt::format("3D: potential flow in {} CG iterations; {} electrodes, a phi_e solve every {} ms",
-                         emg_->flow.iterations(), emg_->electrodes.size(), volume_parameters_.dt));
+  emg_ = std::make_unique<EmgPhase>(*mesh_, volume_parameters_, electrode_parameters_, run_parameters_.directory,
+                                    fiber_parameters_.splitting.dt_splitting, emg_samples);
+  log_->info(emg_->describe());
 }
 
 void Simulation::open_series() {
@@ -410,7 +413,7 @@ void Simulation::open_series() {
     fibers_out_ = std::make_unique<GridSeries>(dir, "fibers", mesh_->fiber_dm(), GridSeries::Topology::fibers,
                                                mesh_->comm(), resume_steps("fibers"));
   }
-  if (run_parameters_.write_volume) {
+  if (run_parameters_.write_volume && emg_ && emg_->full_solves()) {
     volume_out_ =
         std::make_unique<GridSeries>(dir, "volume", mesh_->volume_dm(), GridSeries::Topology::hexahedra,
                                      mesh_->comm(), resume_steps("volume"));
@@ -432,11 +435,18 @@ void Simulation::stimulate(double t_next) {
   }
 }
 
-void Simulation::solve_phi_e(double t) {
+void Simulation::solve_phi_e(double /*t: the solve's time, for a log*/) {
   fibers_->check_blowup();  // a NaN Vm would fail the 3D solve and hide the fiber's own message
   auto scope = timer_->scope("3D");
-  emg_->solve_phi_e(fibers_->vm(), t);
+  emg_->solve_phi_e(fibers_->vm());
   loop_.solved_since_write = true;
+}
+
+// Electrode samples (lead fields) every electrodes.interval: step n's signals.
+void Simulation::sample_electrodes(long n) {
+  if (!emg_ || !emg_->sample_due(n)) return;
+  auto scope = timer_->scope("3D");
+  emg_->sample(fibers_->vm(), fibers_->time());
 }
 
 void Simulation::write_output(double t) {
@@ -455,30 +465,38 @@ void Simulation::write_output(double t) {
     loop_.solved_since_write = false;
   }
   if (++loop_.outputs_written % 10 == 0) {  // as GridSeries: an MPI file sync is dear
-    emg_->emg.flush();
+    if (emg_) emg_->flush();
     probes_->flush();
   }
 }
 
 // The distributed states a checkpoint holds, by name.
+// (The EMG's lead fields are start-up state, recomputed; without an EmgPhase there is no phi_e.)
 static std::vector<std::pair<std::string, Vec>> saved_states(const OperatorSplitting& fibers,
-                                                             const EmgPhase& emg) {
-  return {{"fiber_Vm", fibers.state(0)}, {"fiber_m", fibers.state(1)},     {"fiber_h", fibers.state(2)},
-          {"fiber_n", fibers.state(3)},  {"phi_e", emg.potential.phi_e()}, {"volume_vm", emg.volume_vm}};
+                                                             const EmgPhase* emg) {
+  std::vector<std::pair<std::string, Vec>> states{{"fiber_Vm", fibers.state(0)},
+                                                  {"fiber_m", fibers.state(1)},
+                                                  {"fiber_h", fibers.state(2)},
+                                                  {"fiber_n", fibers.state(3)}};
+  if (emg) {
+    states.emplace_back("phi_e", emg->potential.phi_e());
+    states.emplace_back("volume_vm", emg->volume_vm);
+  }
+  return states;
 }
 
 void Simulation::flush_outputs() {
   auto scope = timer_->scope("output");
   if (fibers_out_) fibers_out_->publish();
   if (volume_out_) volume_out_->publish();
-  if (emg_) emg_->emg.flush();
+  if (emg_) emg_->flush();
   if (probes_) probes_->flush();
 }
 
 void Simulation::write_checkpoint() {
   flush_outputs();  // the counts below are what is on disk
   auto scope = timer_->scope("output");
-  nlohmann::json outputs = {{"emg", emg_->emg.samples()}, {"probes", probes_->flushed_samples()}};
+  nlohmann::json outputs = {{"emg", emg_ ? emg_->written_samples() : 0L}, {"probes", probes_->flushed_samples()}};
   if (fibers_out_) outputs["fibers"] = fibers_out_->steps();
   if (volume_out_) outputs["volume"] = volume_out_->steps();
   const nlohmann::json record = {
@@ -490,7 +508,7 @@ void Simulation::write_checkpoint() {
       {"loop", loop_.to_json()},
       {"motor_scheduled_until", motor_stimulation_ ? motor_stimulation_->scheduled_until() : 0.0},
       {"outputs", outputs}};
-  Checkpoint::write(run_parameters_.directory, record, saved_states(*fibers_, *emg_), comm_);
+  Checkpoint::write(run_parameters_.directory, record, saved_states(*fibers_, emg_.get()), comm_);
   last_checkpoint_wall_ = MPI_Wtime();
   log_->info(fmt::format("checkpoint at t = {:g} ms in {}/{}", fibers_->time(), run_parameters_.directory,
                          Checkpoint::file_name));
@@ -498,7 +516,7 @@ void Simulation::write_checkpoint() {
 
 void Simulation::restore_checkpoint() {
   auto scope = timer_->scope("init");
-  Checkpoint::read_vecs(run_parameters_.directory, saved_states(*fibers_, *emg_), comm_);
+  Checkpoint::read_vecs(run_parameters_.directory, saved_states(*fibers_, emg_.get()), comm_);
   loop_ = LoopState::from_json(checkpoint_.at("loop"));
   fibers_->resume_at(loop_.step);
   if (motor_stimulation_) {
@@ -531,9 +549,11 @@ void Simulation::time_loop() {
   start_wall_ = last_progress_wall_ = last_checkpoint_wall_ = MPI_Wtime();
   start_time_ = fibers_->time();
   const long first_step = loop_.step;
+  const bool full_solves = emg_ && emg_->full_solves();
   if (loop_.step == 0) {
     probes_->record(0.0, fibers_->vm());
-    solve_phi_e(0.0);
+    if (full_solves) solve_phi_e(0.0);
+    sample_electrodes(0);
     write_output(0.0);
   }
   report_progress(false);
@@ -544,10 +564,11 @@ void Simulation::time_loop() {
     fibers_->step();                  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
     const long n = ++loop_.step;
     probes_->record(fibers_->time(), fibers_->vm());
-    if (n >= on_step(volume_parameters_.dt, loop_.next_solve)) {
+    if (full_solves && n >= on_step(volume_parameters_.dt, loop_.next_solve)) {
       solve_phi_e(fibers_->time());
       while (on_step(volume_parameters_.dt, loop_.next_solve) <= n) ++loop_.next_solve;
     }
+    sample_electrodes(n);
     if (n >= on_step(run_parameters_.output_interval, loop_.next_output) || n == loop_.steps) {
       write_output(fibers_->time());
       while (on_step(run_parameters_.output_interval, loop_.next_output) <= n) ++loop_.next_output;
@@ -644,6 +665,7 @@ void Simulation::write_summary(const std::string& state) {
           {"mean", potential.solves() ? static_cast<double>(potential.total_iterations()) /
                                             static_cast<double>(potential.solves())
                                       : 0.0}}}};
+    summary["emg"] = emg_->summary();
   }
   summary["peak_memory_bytes"] = reduce_stats(peak_memory_bytes(), comm_);
   if (fibers_) {
@@ -658,9 +680,10 @@ void Simulation::write_summary(const std::string& state) {
     log_->info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));
   }
   if (summary.contains("solver_iterations")) {
-    log_->info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average",
+    log_->info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average; {} electrode samples",
                            summary["solver_iterations"]["phi_e"]["solves"].get<long>(),
-                           summary["solver_iterations"]["phi_e"]["mean"].get<double>()));
+                           summary["solver_iterations"]["phi_e"]["mean"].get<double>(),
+                           summary["emg"]["samples"].get<long>()));
   }
 }
 
@@ -670,7 +693,7 @@ void Simulation::finish() {
     probes_->flush();
     fibers_out_.reset();
     volume_out_.reset();
-    emg_->emg.close();
+    if (emg_) emg_->close();
   }
   write_summary("completed");
   log_->info(fmt::format(

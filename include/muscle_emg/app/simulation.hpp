@@ -119,6 +119,7 @@ class Simulation {
   // Parts of the time loop.
   void stimulate(double t_next);
   void solve_phi_e(double t);
+  void sample_electrodes(long n);
   void write_output(double t);
 
   MPI_Comm comm_;

@@ -3,7 +3,7 @@
 /// `emg.h5`: the electrode signals of a run (docs/output.md lists every dataset).
 /// The electrodes' positions are written when the file is created; every sample appends one
 /// row to the extendible time series, so a run that stops early keeps what it recorded up
-/// to the last flush() (the app flushes at every output step).
+/// to the last flush() (the app buffers samples and writes them in blocks, see EmgPhase).
 ///
 ///   /time                      [T]        sample times [ms]
 ///   /phi_e                     [T, E]     phi_e at every electrode [mV]
@@ -39,6 +39,9 @@ class EmgFile {
 
   /// Collective. Appends one sample (the values of Electrodes::sample, same on all ranks).
   void record(double time, const std::vector<double>& values);
+  /// Collective. Appends T samples at once: `times` [T], `values` [T x E] row-major (one
+  /// collective write per dataset, however many samples).
+  void record_rows(const std::vector<double>& times, const std::vector<double>& values);
   std::size_t samples() const { return samples_; }
   /// Collective. Flushes the samples so far to disk.
   void flush();

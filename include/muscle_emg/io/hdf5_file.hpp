@@ -51,7 +51,8 @@ class Hdf5File {
   /// Collective. Appends one row (identical on every rank; rank 0 writes it) to the extendible
   /// dataset `path` of shape [rows, row_shape...], created chunked with unlimited rows by the
   /// first call. For time series that grow while a run goes on (the EMG). `row` must hold
-  /// the product of `row_shape` values (at least one).
+  /// the product of `row_shape` values (at least one), or a whole multiple of it: then as
+  /// many rows are appended, in one collective write.
   void append_row(const std::string& path, const std::vector<double>& row,
                   const std::vector<std::int64_t>& row_shape);
 
