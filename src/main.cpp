@@ -3,42 +3,70 @@
 // 0 success, 2 bad input (scenario, command line), 1 the run failed.
 #include <petscsys.h>
 
+#include <functional>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include "muscle_emg/app/command_line.hpp"
 #include "muscle_emg/app/simulation.hpp"
 #include "muscle_emg/util/error.hpp"
 
+namespace {
+
+using namespace muscle_emg;
+
+// Runs the input phase (command line, scenario, every check before the run) on every rank and
+// agrees on its outcome: when any rank found an input error, the lowest such rank prints it
+// (one message, not one per rank) and every rank returns false, so that no rank goes on into
+// a collective call the others never reach.
+bool input_accepted(MPI_Comm comm, const std::function<void()>& phase) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  std::optional<std::string> message;
+  try {
+    phase();
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  int first = message ? rank : size;
+  MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_INT, MPI_MIN, comm);
+  if (first == size) return true;
+  if (rank == first) std::cerr << "error: " << *message << std::endl;
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  using namespace muscle_emg;
-  int petsc_argc = 1;  // PETSc options come from the scenario's solver.*.petsc keys
+  int petsc_argc = 1;  // PETSc options come from the scenario's fiber.petsc and volume.petsc keys
   if (PetscInitialize(&petsc_argc, &argv, nullptr, nullptr) != 0) return 1;
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   int status = 0;
   try {
-    const CommandLine cli = CommandLine::parse(argc, argv);
-    if (cli.exit_now) {
-      status = cli.exit_status;
-    } else {
-      Simulation simulation(cli, PETSC_COMM_WORLD);
-      if (cli.dry_run) {
-        simulation.report_dry_run(std::cout);
-      } else {
-        simulation.run();
-      }
+    std::optional<CommandLine> cli;
+    std::unique_ptr<Simulation> simulation;
+    const bool valid = input_accepted(PETSC_COMM_WORLD, [&] {
+      cli = CommandLine::parse(argc, argv);
+      if (!cli->exit_now) simulation = std::make_unique<Simulation>(*cli, PETSC_COMM_WORLD);
+    });
+    if (!valid) {
+      status = 2;
+    } else if (simulation && cli->dry_run) {
+      simulation->report_dry_run(std::cout);
+    } else if (simulation) {
+      simulation->run();
     }
-  } catch (const InputError& e) {
-    if (rank == 0) std::cerr << "error: " << e.what() << '\n';
-    status = 2;
   } catch (const std::exception& e) {
-    // A runtime failure may strike one rank while the others wait in a collective call:
-    // report it and take the whole job down rather than hang.
-    std::cerr << "error: [rank " << rank << "] " << e.what() << std::endl;
-    MPI_Abort(PETSC_COMM_WORLD, 1);
+    // A failure during the run may strike one rank while the others wait in a collective
+    // call: report it and take the whole job down rather than hang. (An InputError here is
+    // a check that the input phase missed; it still exits 2.)
+    const bool input = dynamic_cast<const InputError*>(&e) != nullptr;
+    std::cerr << "error: " << (input ? "" : "[rank " + std::to_string(rank) + "] ") << e.what() << std::endl;
+    MPI_Abort(PETSC_COMM_WORLD, input ? 2 : 1);
   }
-  int worst = status;
-  MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MAX, PETSC_COMM_WORLD);
   PetscFinalize();
-  return worst;
+  return status;
 }

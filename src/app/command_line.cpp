@@ -27,7 +27,7 @@ CommandLine CommandLine::parse(int argc, char** argv) {
   app.add_flag("--dry-run", cl.dry_run,
                "Validate, print the decomposition, DOF counts and memory per rank, and exit");
   app.add_option("--ranks", cl.dry_run_ranks, "With --dry-run: size the job for N ranks instead")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 10000000));
   app.add_flag("--version", version, "Print the version and exit");
   app.add_flag("--scenario-reference", reference,
                "Print the table of every scenario key (markdown, as in docs/scenario.md) and exit");

@@ -23,9 +23,12 @@
 namespace muscle_emg {
 
 void RunParameters::declare(ParameterRegistry& r) {
-  r.real("simulation.end_time", Dimension::time, 1.0, Range::positive(), "Simulated time span.");
-  r.real("output.interval", Dimension::time, 0.1, Range::positive(),
-         "Time between output steps of fibers.h5 and volume.h5.");
+  r.real("simulation.end_time", Dimension::time, 1.0, Range::positive(3.6e6),
+         "Simulated time span; at most 1 h (longer than any contraction this model describes), and at most "
+         "10^9 splitting steps.");
+  r.real("output.interval", Dimension::time, 0.1, Range::between(1e-6, 3.6e6),
+         "Time between output steps of fibers.h5 and volume.h5 (on the nearest splitting step, at most one "
+         "per step); 1 ns to 1 h, and at most 10^6 output steps per run.");
   r.string("output.directory", std::string("output"), "Output directory (the command line's --output wins).");
   r.boolean("output.fibers", true, "Write fibers.h5/.xdmf (node fields on every fiber).");
   r.boolean("output.volume", true, "Write volume.h5/.xdmf (node fields on the 3D mesh).");
@@ -63,6 +66,7 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
       volume_parameters_(VolumeParameters::from(scenario_)),
       electrode_parameters_(ElectrodeParameters::from(scenario_)),
       motor_parameters_(MotorUnitParameters::from(scenario_)) {
+  check_run_lengths(scenario_);
   MPI_Comm_size(comm, &ranks_);
   MPI_Comm_rank(comm, &rank_);
   if (!command_line.output_dir.empty()) run_parameters_.directory = command_line.output_dir;
@@ -76,8 +80,10 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
   }
   try {
     decomposition_ = MuscleMesh::plan(mesh_parameters_, planned_ranks, per_node);
-  } catch (const RuntimeError& e) {
-    throw InputError(std::string(command_line.scenario_file) + ": parallel: " + e.what());
+  } catch (const std::exception& e) {  // located at the requested split, else at the section
+    std::string what = e.what();
+    if (what.rfind("parallel: ", 0) == 0) what.erase(0, 10);
+    scenario_.fail(mesh_parameters_.requested.px > 0 ? "parallel.px" : "parallel", what);
   }
 }
 

@@ -3,28 +3,30 @@
 #include <algorithm>
 #include <cmath>
 
+#include "muscle_emg/scenario/petsc_options.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
 #include "muscle_emg/util/error.hpp"
 
 namespace muscle_emg {
 
 void MonodomainParameters::declare(ParameterRegistry& r) {
-  r.real("fiber.conductivity", Dimension::conductivity, 3.828, Range::positive(),
+  r.real("fiber.conductivity", Dimension::conductivity, 3.828, Range::between(0.01, 1000),
          "Effective conductivity sigma_eff along the fibers (sigma_i sigma_e / (sigma_i + sigma_e) of 8.93 "
-         "and 6.7).");
-  r.real("fiber.surface_to_volume", Dimension::surface_to_volume, 500.0, Range::positive(),
-         "Membrane surface to volume ratio Am of the fibers.");
+         "and 6.7); 0.01 to 1000 mS/cm, as the tissue layers'.");
+  r.real("fiber.surface_to_volume", Dimension::surface_to_volume, 500.0, Range::between(1, 1e5),
+         "Membrane surface to volume ratio Am of the fibers; 1 to 10^5 1/cm (2/r: fibers of 2 cm to 0.2 "
+         "um radius).");
   r.real("fiber.theta", Dimension::none, 0.5, Range::between(0.5, 1.0),
          "Theta of the 1D time scheme: 0.5 Crank-Nicolson, 1 implicit Euler.");
   r.choice("fiber.mass", {"lumped", "consistent"}, "lumped",
            "1D mass matrix: lumped (an M-matrix, matches the nodewise 0D reaction) or consistent.");
   r.choice("fiber.solver", {"thomas", "petsc_cg"}, "thomas",
            "1D solver: batched Thomas (partition method across ranks along z) or PETSc CG (prefix fiber_).");
-  r.real("fiber.petsc_rtol", Dimension::none, 1e-12, Range::positive(),
-         "petsc_cg: relative residual tolerance.");
-  r.string(
-      "fiber.petsc_options", std::string(""),
-      "petsc_cg: PETSc options for the 1D KSP, given without the prefix fiber_ (e.g. \"-ksp_monitor\").");
+  r.real("fiber.petsc_rtol", Dimension::none, 1e-12, Range::between(1e-16, 0.1),
+         "petsc_cg: relative residual tolerance; 1e-16 (double precision) to 0.1 (no solve at all).");
+  r.string("fiber.petsc", std::string(""),
+           "petsc_cg: extra PETSc options of the 1D solve without prefix, e.g. \"-ksp_monitor\" (applied as "
+           "-fiber_*; checked by a trial solve before the run).");
 }
 
 MonodomainParameters MonodomainParameters::from(const ScenarioView& s) {
@@ -35,7 +37,17 @@ MonodomainParameters MonodomainParameters::from(const ScenarioView& s) {
   p.mass = s.string("fiber.mass") == "consistent" ? Mass::consistent : Mass::lumped;
   p.solver = s.string("fiber.solver") == "petsc_cg" ? Solver::petsc_cg : Solver::thomas;
   p.rtol = s.real("fiber.petsc_rtol");
-  p.petsc_options = s.string("fiber.petsc_options");
+  p.petsc_options = s.string("fiber.petsc");
+  if (p.solver == Solver::petsc_cg) {
+    check_petsc_options(s, "fiber.petsc", "fiber_", [](KSP ksp) {
+      MUSCLE_EMG_PETSC(KSPSetType(ksp, KSPCG));
+      PC pc = nullptr;
+      MUSCLE_EMG_PETSC(KSPGetPC(ksp, &pc));
+      MUSCLE_EMG_PETSC(PCSetType(pc, PCBJACOBI));
+    });
+  } else if (!p.petsc_options.empty()) {
+    s.fail("fiber.petsc", "PETSc options for the thomas solver, which takes none", "fiber.solver: petsc_cg");
+  }
   return p;
 }
 
@@ -423,11 +435,7 @@ void Monodomain1D::setup_petsc(DM dm) {
   MUSCLE_EMG_PETSC(MatAssemblyEnd(matrix_, MAT_FINAL_ASSEMBLY));
   MUSCLE_EMG_PETSC(MatSetOption(matrix_, MAT_SPD, PETSC_TRUE));
 
-  if (!parameters_.petsc_options.empty()) {
-    MUSCLE_EMG_PETSC(PetscOptionsPrefixPush(nullptr, "fiber_"));
-    MUSCLE_EMG_PETSC(PetscOptionsInsertString(nullptr, parameters_.petsc_options.c_str()));
-    MUSCLE_EMG_PETSC(PetscOptionsPrefixPop(nullptr));
-  }
+  insert_prefixed_options("fiber_", parameters_.petsc_options);
   MUSCLE_EMG_PETSC(KSPCreate(comm, ksp_.out()));
   MUSCLE_EMG_PETSC(KSPSetOperators(ksp_, matrix_, matrix_));
   MUSCLE_EMG_PETSC(KSPSetType(ksp_, KSPCG));

@@ -29,13 +29,17 @@ void SplittingParameters::declare(ParameterRegistry& r) {
   r.choice(
       "fiber.splitting", {"strang", "godunov"}, "strang",
       "Operator splitting of 0D and 1D: strang (0D dt/2, 1D dt, 0D dt/2; 2nd order) or godunov (1st order).");
-  r.real("fiber.dt_0d", Dimension::time, 0.0015, Range::positive(),
-         "Heun step of the 0D cells (paper: 1.5 us).");
-  r.real("fiber.dt_1d", Dimension::time, 0.001, Range::positive(), "Step of the 1D diffusion (paper: 1 us).");
-  r.real("fiber.dt_splitting", Dimension::time, 0.003, Range::positive(),
-         "Splitting step; the 0D and 1D steps must divide its parts exactly (paper: 3 us).");
-  r.integer("fiber.blowup_check_steps", 10, Range::at_least(1),
-            "Splitting steps between the collective checks for NaN or |Vm| > 1000 mV.");
+  r.real("fiber.dt_0d", Dimension::time, 0.0015, Range::between(1e-6, 1),
+         "Heun step of the 0D cells (paper: 1.5 us); 1 ns to 1 ms, the length of an action potential (Heun "
+         "is unstable well below that: the blow-up check then reports it).");
+  r.real("fiber.dt_1d", Dimension::time, 0.001, Range::between(1e-6, 1),
+         "Step of the 1D diffusion (paper: 1 us); 1 ns to 1 ms (the length of an action potential).");
+  r.real("fiber.dt_splitting", Dimension::time, 0.003, Range::between(1e-6, 1),
+         "Splitting step; the 0D and 1D steps must divide its parts exactly (paper: 3 us); 1 ns to 1 ms, as "
+         "dt_1d. A run takes at most 10^9 splitting steps.");
+  r.integer("fiber.blowup_check_steps", 10, Range::at_least(1, 1000000),
+            "Splitting steps between the collective checks for NaN or |Vm| > 1000 mV; at most 10^6 (rarer "
+            "checks would report a blow-up long after it happened).");
 }
 
 SplittingParameters SplittingParameters::from(const ScenarioView& s) {

@@ -11,22 +11,25 @@ namespace muscle_emg {
 void StimuliParameters::declare(ParameterRegistry& r) {
   r.records("fiber.stimuli",
             "Stimuli applied to fiber nodes at given times (current pulses or voltage clamps).");
-  r.integers("fiber.stimuli[].fibers", {}, Range::at_least(0),
-             "Stimulated fibers as flattened (i, j) pairs, e.g. [3, 3, 0, 6]; empty: every fiber.");
-  r.reals("fiber.stimuli[].times", Dimension::time, {}, Range::non_negative(),
-          "Start times of the stimulus.");
+  r.integers("fiber.stimuli[].fibers", {}, Range::non_negative(65535),
+             "Stimulated fibers as flattened (i, j) pairs, e.g. [3, 3, 0, 6]; empty: every fiber. Each index "
+             "below fibers.count_x/count_y (at most 65,536).");
+  r.reals("fiber.stimuli[].times", Dimension::time, {}, Range::non_negative(3.6e6),
+          "Start times of the stimulus; at most 1 h, the longest simulation.end_time.");
   r.real("fiber.stimuli[].position", Dimension::fraction, 0.5, Range::between(0, 1),
          "Position along the fiber as a fraction of its nodes (0.5: the innervation zone in the middle).");
-  r.integer("fiber.stimuli[].nodes", 1, Range::at_least(1),
-            "Consecutive fiber nodes stimulated, centred at position.");
+  r.integer("fiber.stimuli[].nodes", 1, Range::at_least(1, 1000001),
+            "Consecutive fiber nodes stimulated, centred at position; at most a fiber's 10^6 + 1 nodes.");
   r.choice("fiber.stimuli[].kind", {"current", "clamp"}, "current",
            "current: a current pulse of `amplitude`; clamp: Vm held at `value`.");
-  r.real("fiber.stimuli[].amplitude", Dimension::current_density, 400.0, Range::any(),
-         "Current pulse density (positive depolarizes).");
+  r.real("fiber.stimuli[].amplitude", Dimension::current_density, 400.0, Range::magnitude(1e5),
+         "Current pulse density (positive depolarizes); at most 100 mA/cm^2 either way (250 times the "
+         "default: Vm would leave any physiological range within one step).");
   r.real("fiber.stimuli[].value", Dimension::voltage, 20.0, Range::between(-200, 200),
          "Clamp potential (opendihu: 20 mV).");
-  r.real("fiber.stimuli[].duration", Dimension::time, 0.1, Range::positive(),
-         "Duration of the pulse or clamp (a clamp without it lasts 0.01 ms, as in opendihu).");
+  r.real("fiber.stimuli[].duration", Dimension::time, 0.1, Range::between(1e-6, 3.6e6),
+         "Duration of the pulse or clamp (a clamp without it lasts 0.01 ms, as in opendihu); 1 ns to 1 h, "
+         "the longest simulation.end_time.");
 }
 
 StimuliParameters StimuliParameters::from(const ScenarioView& s, PetscInt fibers_x, PetscInt fibers_y) {

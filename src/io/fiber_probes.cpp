@@ -12,8 +12,10 @@ namespace muscle_emg {
 
 void ProbeParameters::declare(ParameterRegistry& r) {
   r.records("fiber.probes", "Fiber nodes whose Vm is written at every splitting step into probes.h5.");
-  r.integer("fiber.probes[].i", std::nullopt, Range::at_least(0), "Fiber index i (x direction).");
-  r.integer("fiber.probes[].j", std::nullopt, Range::at_least(0), "Fiber index j (y direction).");
+  r.integer("fiber.probes[].i", std::nullopt, Range::non_negative(65535),
+            "Fiber index i (x direction), below fibers.count_x (at most 65,536).");
+  r.integer("fiber.probes[].j", std::nullopt, Range::non_negative(65535),
+            "Fiber index j (y direction), below fibers.count_y (at most 65,536).");
   r.real("fiber.probes[].position", Dimension::fraction, 0.5, Range::between(0, 1),
          "Position along the fiber as a fraction of its nodes.");
 }

@@ -1,6 +1,10 @@
 #include "muscle_emg/mesh/muscle_mesh.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 
 #include "muscle_emg/scenario/scenario.hpp"
@@ -13,37 +17,51 @@ namespace muscle_emg {
 void MeshParameters::declare(ParameterRegistry& r) {
   r.choice("geometry.shape", {"cuboid", "spindle"}, "cuboid",
            "Muscle shape: a cuboid, or a fusiform spindle with a circular cross-section.");
-  r.real("geometry.length", Dimension::length, 14.8, Range::positive(), "Muscle length along the fibers.");
-  r.real("geometry.width", Dimension::length, 1.0, Range::positive(), "Cuboid extent in x.");
-  r.real("geometry.height", Dimension::length, 1.0, Range::positive(), "Cuboid extent in y.");
-  r.real("geometry.radius_max", Dimension::length, 1.5, Range::positive(),
-         "Spindle radius at mid-length (the belly).");
-  r.real("geometry.radius_end", Dimension::length, 0.5, Range::positive(),
-         "Spindle radius at the two fiber ends (tendons).");
-  r.integer("fibers.count_x", 7, Range::at_least(2),
-            "Fibers across the muscle in x; must be stride_across * Ex + 1.");
-  r.integer("fibers.count_y", 7, Range::at_least(2),
-            "Fibers across the muscle in y; must be stride_across * Ey + 1.");
-  r.integer("fibers.elements", 1479, Range::at_least(1),
-            "1D elements per fiber (nodes - 1); must be a multiple of volume.stride_along.");
-  r.integer("volume.stride_across", 3, Range::at_least(1),
-            "Fiber spacings per 3D element edge across the fibers (paper: 3).");
-  r.integer("volume.stride_along", 3, Range::at_least(1),
-            "Fiber elements per 3D element along the fibers (paper: 3).");
+  r.real("geometry.length", Dimension::length, 14.8, Range::between(1e-4, 100),
+         "Muscle length along the fibers; 1 um to 1 m (a sarcomere to longer than any human muscle).");
+  r.real("geometry.width", Dimension::length, 1.0, Range::between(1e-4, 100),
+         "Cuboid extent in x; 1 um to 1 m, as the length.");
+  r.real("geometry.height", Dimension::length, 1.0, Range::between(1e-4, 100),
+         "Cuboid extent in y; 1 um to 1 m, as the length.");
+  r.real("geometry.radius_max", Dimension::length, 1.5, Range::between(1e-4, 50),
+         "Spindle radius at mid-length (the belly); 1 um to 50 cm, as the width.");
+  r.real("geometry.radius_end", Dimension::length, 0.5, Range::between(1e-4, 50),
+         "Spindle radius at the two fiber ends (tendons); 1 um to 50 cm, as the width.");
+  r.integer("fibers.count_x", 7, Range::at_least(2, 65536),
+            "Fibers across the muscle in x; must be stride_across * Ex + 1. At most 65,536 (126 times the "
+            "paper's 520); all fiber nodes together must fit the build's 32-bit PetscInt.");
+  r.integer("fibers.count_y", 7, Range::at_least(2, 65536),
+            "Fibers across the muscle in y; must be stride_across * Ey + 1. At most 65,536, as count_x.");
+  r.integer("fibers.elements", 1479, Range::at_least(1, 1000000),
+            "1D elements per fiber (nodes - 1); must be a multiple of volume.stride_along and give at least "
+            "two 3D elements along. At most 10^6 (1 um elements along a 1 m fiber).");
+  r.integer("volume.stride_across", 3, Range::at_least(1, 1000),
+            "Fiber spacings per 3D element edge across the fibers (paper: 3); at most 1000, a 3D element "
+            "wider than that resolves nothing.");
+  r.integer("volume.stride_along", 3, Range::at_least(1, 1000),
+            "Fiber elements per 3D element along the fibers (paper: 3); at most 1000, as stride_across.");
   r.records("tissue.layers",
             "Passive layers around the muscle in x and y, inside out (e.g. fat, then skin); none by default.");
   r.string("tissue.layers[].name", std::nullopt, "Name of the layer (e.g. fat, skin).");
-  r.real("tissue.layers[].thickness", Dimension::length, std::nullopt, Range::positive(),
-         "Thickness of the layer.");
-  r.integer("tissue.layers[].elements", 1, Range::at_least(1), "3D element layers across the thickness.");
-  r.real("tissue.layers[].conductivity", Dimension::conductivity, 0.4, Range::positive(),
-         "Isotropic conductivity of the layer (fat 0.4 mS/cm, skin about 1 mS/cm).");
-  r.integer("parallel.px", 0, Range::at_least(0), "Ranks across x (0: chosen automatically).");
-  r.integer("parallel.py", 0, Range::at_least(0), "Ranks across y (0: chosen automatically).");
-  r.integer("parallel.pz", 0, Range::at_least(0),
-            "Ranks along the fibers (0: chosen automatically, a divisor of the ranks per node).");
-  r.integer("parallel.ranks_per_node", 0, Range::at_least(0),
-            "Ranks per compute node for the decomposition rule (0: detected from MPI).");
+  r.real("tissue.layers[].thickness", Dimension::length, std::nullopt, Range::between(1e-4, 10),
+         "Thickness of the layer; 1 um to 10 cm (thicker than any fat or skin layer).");
+  r.integer("tissue.layers[].elements", 1, Range::at_least(1, 1000),
+            "3D element layers across the thickness; at most 1000 (finer than any layer's field needs).");
+  r.real("tissue.layers[].conductivity", Dimension::conductivity, 0.4, Range::between(0.01, 1000),
+         "Isotropic conductivity of the layer (fat 0.4 mS/cm, skin about 1 mS/cm); 0.01 to 1000 mS/cm "
+         "(below, the 3D solve cannot resolve the contrast to the muscle's 10 mS/cm; above, 20 times sea "
+         "water).");
+  r.integer("parallel.px", 0, Range::non_negative(1000000),
+            "Ranks across x (0: chosen automatically); at most 10^6, more ranks than any machine has.");
+  r.integer("parallel.py", 0, Range::non_negative(1000000),
+            "Ranks across y (0: chosen automatically); at most 10^6, as px.");
+  r.integer(
+      "parallel.pz", 0, Range::non_negative(1000000),
+      "Ranks along the fibers (0: chosen automatically, a divisor of the ranks per node); at most 10^6, "
+      "as px.");
+  r.integer("parallel.ranks_per_node", 0, Range::non_negative(65536),
+            "Ranks per compute node for the decomposition rule (0: detected from MPI); at most 65,536, more "
+            "cores than any node has.");
 }
 
 MeshParameters MeshParameters::from(const ScenarioView& s) {
@@ -75,12 +93,39 @@ MeshParameters MeshParameters::from(const ScenarioView& s) {
                std::to_string(p.stride_along),
            "a multiple of " + std::to_string(p.stride_along));
   }
+  if (p.fiber_elements / p.stride_along < 2) {
+    // The potential flow fixes both fiber ends: one element along leaves no free node.
+    s.fail("volume.stride_along",
+           std::to_string(p.stride_along) + " leaves " +
+               (p.fiber_elements / p.stride_along == 1 ? "one" : "no") +
+               " 3D element along the fibers (fibers.elements = " + std::to_string(p.fiber_elements) + ")",
+           "at least two 3D elements along: stride_along <= fibers.elements / 2 = " +
+               std::to_string(p.fiber_elements / 2));
+  }
   if (p.geometry.shape == Shape::spindle && p.geometry.radius_end > p.geometry.radius_max) {
     s.fail("geometry.radius_end", "the end radius exceeds the belly radius", "<= geometry.radius_max");
   }
   for (const auto& layer : s.records("tissue.layers")) {
     p.layers.push_back({layer.string("name"), layer.real("thickness"),
                         static_cast<int>(layer.integer("elements")), layer.real("conductivity")});
+  }
+  // Global counts in 64 bits: each must fit this build's PetscInt (the DMDAs index all nodes).
+  std::int64_t layer_elements = 0;
+  for (const auto& l : p.layers) layer_elements += l.elements;
+  const std::int64_t fiber_nodes =
+      std::int64_t{p.fibers_x} * p.fibers_y * (std::int64_t{p.fiber_elements} + 1);
+  const std::int64_t volume_nodes = ((p.fibers_x - 1) / p.stride_across + 1 + 2 * layer_elements) *
+                                    ((p.fibers_y - 1) / p.stride_across + 1 + 2 * layer_elements) *
+                                    (p.fiber_elements / p.stride_along + 1);
+  constexpr std::int64_t index_limit = std::numeric_limits<PetscInt>::max();
+  if (fiber_nodes > index_limit || volume_nodes > index_limit) {
+    const bool fibers = fiber_nodes > index_limit;
+    s.fail("fibers.count_x",
+           fmt::format("{} fibers x {} x {} nodes give {} {} nodes, more than this build's {}-bit PetscInt "
+                       "indexes",
+                       p.fibers_x, p.fibers_y, p.fiber_elements + 1, fibers ? fiber_nodes : volume_nodes,
+                       fibers ? "fiber" : "3D", 8 * sizeof(PetscInt)),
+           fmt::format("at most {} nodes in all (fibers.count_x * count_y * (elements + 1))", index_limit));
   }
   p.requested = {static_cast<int>(s.integer("parallel.px")), static_cast<int>(s.integer("parallel.py")),
                  static_cast<int>(s.integer("parallel.pz"))};

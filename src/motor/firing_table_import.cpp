@@ -121,6 +121,12 @@ long for_each_distribution_entry(const std::string& path, int mu_count, Visit vi
 
 }  // namespace
 
+void check_fiber_distribution(const std::string& path, int mu_count) {
+  if (for_each_distribution_entry(path, mu_count, [](long, int) {}) == 0) {
+    throw InputError(path + ": the fiber distribution is empty");
+  }
+}
+
 std::vector<int> read_fiber_distribution(const std::string& path, const FiberColumns& c, int mu_count) {
   // Pass 1: the entry count L (opendihu gives fiber f the entry f mod L). Pass 2: the entries
   // of the local fibers, without holding the whole list.

@@ -61,20 +61,27 @@ bool ExcitationProfile::jumps_over(double level, double t) const {
 // ---------------------------------------------------------------- parameters
 
 void FuglevandParameters::declare(ParameterRegistry& r) {
-  r.real("motor_units.recruitment.range", Dimension::none, 30.0, Range::at_least(1.0),
-         "RR: recruitment threshold of the largest over the smallest MU (Fuglevand 1993: 30).");
-  r.real("motor_units.recruitment.gain", Dimension::frequency, 1.0, Range::positive(),
-         "g_e: firing-rate gain per excitation unit above threshold (Fuglevand 1993: 1 Hz).");
-  r.real("motor_units.recruitment.minimum_rate", Dimension::frequency, 8.0, Range::positive(),
-         "MFR: firing rate at recruitment (Fuglevand 1993: 8 Hz).");
-  r.real("motor_units.recruitment.peak_rate", Dimension::frequency, 35.0, Range::positive(),
-         "PFR_1: peak firing rate of the first (smallest) MU (Fuglevand 1993: 35 Hz).");
-  r.real("motor_units.recruitment.peak_rate_difference", Dimension::frequency, 10.0, Range::non_negative(),
-         "PFRD: peak rate of the first minus that of the last MU (Fuglevand 1993: 10 Hz).");
+  r.real("motor_units.recruitment.range", Dimension::none, 30.0, Range::at_least(1.0, 1000),
+         "RR: recruitment threshold of the largest over the smallest MU (Fuglevand 1993: 30); at most 1000 "
+         "(measured: 10 to 120).");
+  r.real("motor_units.recruitment.gain", Dimension::frequency, 1.0, Range::positive(1000),
+         "g_e: firing-rate gain per excitation unit above threshold (Fuglevand 1993: 1 Hz); at most 1 kHz, "
+         "as the rates.");
+  r.real("motor_units.recruitment.minimum_rate", Dimension::frequency, 8.0, Range::positive(1000),
+         "MFR: firing rate at recruitment (Fuglevand 1993: 8 Hz); at most 1 kHz (a motor neuron's "
+         "refractory period allows no more).");
+  r.real(
+      "motor_units.recruitment.peak_rate", Dimension::frequency, 35.0, Range::positive(1000),
+      "PFR_1: peak firing rate of the first (smallest) MU (Fuglevand 1993: 35 Hz); at most 1 kHz, as MFR.");
+  r.real("motor_units.recruitment.peak_rate_difference", Dimension::frequency, 10.0,
+         Range::non_negative(1000),
+         "PFRD: peak rate of the first minus that of the last MU (Fuglevand 1993: 10 Hz); at most 1 kHz, as "
+         "MFR.");
   r.real("motor_units.recruitment.isi_cv", Dimension::none, 0.2, Range::between(0.0, 1.0),
          "Coefficient of variation of the Gaussian inter-spike intervals (Fuglevand 1993: 0.2).");
-  r.real("motor_units.recruitment.minimum_interval", Dimension::time, 2.0, Range::positive(),
-         "Shortest inter-spike interval; shorter Gaussian draws are redrawn.");
+  r.real("motor_units.recruitment.minimum_interval", Dimension::time, 2.0, Range::between(1e-3, 1000),
+         "Shortest inter-spike interval; shorter Gaussian draws are redrawn. 1 us to 1 s (a motor neuron's "
+         "refractory period is about 1 ms).");
 }
 
 FuglevandParameters FuglevandParameters::from(const ScenarioView& s) {

@@ -1,5 +1,7 @@
 #include "muscle_emg/motor/motor_unit_pool.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,13 +19,15 @@ namespace muscle_emg {
 void MotorUnitPoolParameters::declare(ParameterRegistry& r) {
   r.integer("motor_units.count", 100, Range::between(1, 100000),
             "Number of motor units n (MU 0 the smallest).");
-  r.integer(
-      "motor_units.seed", 1, Range::non_negative(),
-      "Seed of every random draw of the motor layer (territories, fiber draws, spike trains, junctions).");
-  r.real("motor_units.size_ratio", Dimension::none, 10.0, Range::at_least(1.0),
-         "Fibers of the largest over the smallest MU; sizes grow exponentially with the MU index.");
-  r.real("motor_units.size_basis", Dimension::none, 0.0, Range::non_negative(),
-         "opendihu's basis b (MU m gets a share ~ b^m, opendihu: 1.02); 0 uses size_ratio instead.");
+  r.integer("motor_units.seed", 1, Range::non_negative(9007199254740992.0),
+            "Seed of every random draw of the motor layer (territories, fiber draws, spike trains, "
+            "junctions); at most 2^53, the largest integer summary.json's readers keep exactly.");
+  r.real("motor_units.size_ratio", Dimension::none, 10.0, Range::at_least(1.0, 1e4),
+         "Fibers of the largest over the smallest MU; sizes grow exponentially with the MU index. At most "
+         "10^4 (human muscles: up to about 300; beyond, the smallest MUs get no fiber).");
+  r.real("motor_units.size_basis", Dimension::none, 0.0, Range::non_negative(10),
+         "opendihu's basis b (MU m gets a share ~ b^m, opendihu: 1.02); 0 uses size_ratio instead. At most "
+         "10, and b^(count - 1) at most size_ratio's bound 10^4.");
   r.real("motor_units.territory_overlap", Dimension::none, 6.0, Range::between(0.05, 1000.0),
          "Sum of the territory areas over the cross-section area: how many territories cover a point on "
          "average.");
@@ -40,6 +44,14 @@ MotorUnitPoolParameters MotorUnitPoolParameters::from(const ScenarioView& s) {
   p.size_basis = s.real("motor_units.size_basis");
   p.territory_overlap = s.real("motor_units.territory_overlap");
   p.fiber_distribution_file = s.string("motor_units.fiber_distribution");
+  constexpr double largest_ratio = 1e4;  // motor_units.size_ratio's bound
+  if (p.size_basis > 0.0 &&
+      static_cast<double>(p.count - 1) * std::log(p.size_basis) > std::log(largest_ratio)) {
+    s.fail(
+        "motor_units.size_basis",
+        fmt::format("b^(count - 1) = {:g}^{} is a size ratio above 10^4", p.size_basis, p.count - 1),
+        fmt::format("at most {:.6g} for {} MUs", std::exp(std::log(largest_ratio) / (p.count - 1)), p.count));
+  }
   if (s.given("motor_units.size_basis") && s.given("motor_units.size_ratio") && p.size_basis > 0.0) {
     s.fail("motor_units.size_basis", "both size_basis and size_ratio are given", "one of them");
   }

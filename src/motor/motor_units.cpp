@@ -1,6 +1,7 @@
 #include "muscle_emg/motor/motor_units.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <tuple>
 
 #include "muscle_emg/scenario/scenario.hpp"
@@ -17,8 +18,8 @@ void MotorUnitParameters::declare(ParameterRegistry& r) {
   r.records("motor_units.excitation",
             "Excitation E(t) as (time, level) points, linear in between, constant outside; two points at one "
             "time make a step.");
-  r.real("motor_units.excitation[].time", Dimension::time, std::nullopt, Range::non_negative(),
-         "Time of the point.");
+  r.real("motor_units.excitation[].time", Dimension::time, std::nullopt, Range::non_negative(3.6e6),
+         "Time of the point; at most 1 h, the longest simulation.end_time.");
   r.real("motor_units.excitation[].level", Dimension::fraction, std::nullopt, Range::between(0.0, 10.0),
          "Excitation in % of the maximal excitation E_max (100 %: every MU at its peak rate).");
   r.choice("motor_units.firings.source", {"recruitment", "csv", "table"}, "recruitment",
@@ -27,10 +28,11 @@ void MotorUnitParameters::declare(ParameterRegistry& r) {
   r.string(
       "motor_units.firings.file", std::string(""),
       "The CSV (source csv: lines mu,time with 0-based MU and ms) or the opendihu 0/1 table (source table).");
-  r.real("motor_units.firings.table_interval", Dimension::time, 10.0, Range::positive(),
-         "Time per row of a firing table (opendihu: 1/stimulation_frequency, 10 ms at its usual 100 Hz).");
-  r.real("motor_units.firings.table_start", Dimension::time, 0.0, Range::non_negative(),
-         "Rows before this time are skipped (opendihu: setSpecificStatesCallEnableBegin).");
+  r.real("motor_units.firings.table_interval", Dimension::time, 10.0, Range::between(1e-3, 3.6e6),
+         "Time per row of a firing table (opendihu: 1/stimulation_frequency, 10 ms at its usual 100 Hz); 1 "
+         "us (a firing per splitting step at most) to 1 h.");
+  r.real("motor_units.firings.table_start", Dimension::time, 0.0, Range::non_negative(3.6e6),
+         "Rows before this time are skipped (opendihu: setSpecificStatesCallEnableBegin); at most 1 h.");
   r.boolean(
       "motor_units.firings.table_repeat", true,
       "Wrap the table's rows modulo their count, as opendihu does; false: no firings after the last row.");
@@ -38,15 +40,17 @@ void MotorUnitParameters::declare(ParameterRegistry& r) {
   r.choice("motor_units.stimulus.kind", {"current", "clamp"}, "current",
            "What a firing does at each of its fibers' junction nodes: a current pulse of `amplitude`, or Vm "
            "clamped at `value`.");
-  r.real("motor_units.stimulus.amplitude", Dimension::current_density, 400.0, Range::any(),
-         "Current pulse density at the junction node (positive depolarizes).");
+  r.real("motor_units.stimulus.amplitude", Dimension::current_density, 400.0, Range::magnitude(1e5),
+         "Current pulse density at the junction node (positive depolarizes); at most 100 mA/cm^2 either "
+         "way, as fiber.stimuli[].amplitude.");
   r.real("motor_units.stimulus.value", Dimension::voltage, 20.0, Range::between(-200, 200),
          "Clamp potential at the junction node (opendihu: 20 mV).");
   r.integer("motor_units.stimulus.nodes", 5, Range::between(1, 1000),
             "Consecutive fiber nodes stimulated, centred at the junction node (opendihu: 3; the defaults "
             "excite fibers of 100-170 um elements).");
-  r.real("motor_units.stimulus.duration", Dimension::time, 0.25, Range::positive(),
-         "Duration of the pulse or clamp (a clamp without it lasts 0.01 ms, as in opendihu).");
+  r.real("motor_units.stimulus.duration", Dimension::time, 0.25, Range::between(1e-6, 1000),
+         "Duration of the pulse or clamp (a clamp without it lasts 0.01 ms, as in opendihu); 1 ns to 1 s "
+         "(longer than any firing interval).");
 }
 
 MotorUnitParameters MotorUnitParameters::from(const ScenarioView& s) {
@@ -72,6 +76,17 @@ MotorUnitParameters MotorUnitParameters::from(const ScenarioView& s) {
   p.table_repeat = s.boolean("motor_units.firings.table_repeat");
   if (p.source != FiringSource::recruitment && p.firing_file.empty()) {
     s.fail("motor_units.firings.file", "no file for firings.source " + source, "the path of the firing file");
+  }
+  if (p.enabled && p.source == FiringSource::csv) {  // read once before the run, to find its errors
+    s.check_file_content("motor_units.firings.file", [&] {
+      read_firing_csv(p.firing_file, p.pool.count, std::numeric_limits<double>::infinity());
+    });
+  } else if (p.enabled && p.source == FiringSource::table) {
+    s.check_file_content("motor_units.firings.file", [&] { FiringTable::read(p.firing_file); });
+  }
+  if (p.enabled && !p.pool.fiber_distribution_file.empty()) {
+    s.check_file_content("motor_units.fiber_distribution",
+                         [&] { check_fiber_distribution(p.pool.fiber_distribution_file, p.pool.count); });
   }
   if (p.enabled && p.source == FiringSource::recruitment && p.excitation.empty()) {
     s.fail(

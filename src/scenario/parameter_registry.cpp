@@ -12,6 +12,7 @@ namespace muscle_emg {
 namespace {
 
 std::string number_text(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e16) return std::to_string(static_cast<long long>(v));
   std::ostringstream os;
   os.precision(12);
   os << v;
@@ -34,6 +35,8 @@ std::string list_text(const std::vector<T>& values) {
 }
 
 }  // namespace
+
+bool Range::bounded() const { return std::isfinite(min) && std::isfinite(max) && min <= max; }
 
 bool Range::contains(double v) const {
   if (std::isnan(v)) return false;
@@ -77,6 +80,9 @@ std::string KeySpec::type_description() const {
 
 void ParameterRegistry::add(KeySpec spec) {
   MUSCLE_EMG_VERIFY(find(spec.path) == nullptr, "scenario key declared twice: " + spec.path);
+  const bool number = spec.kind == ValueKind::real || spec.kind == ValueKind::integer ||
+                      spec.kind == ValueKind::real_list || spec.kind == ValueKind::integer_list;
+  MUSCLE_EMG_VERIFY(!number || spec.range.bounded(), "scenario key without finite bounds: " + spec.path);
   MUSCLE_EMG_VERIFY(!spec.doc.empty(), "scenario key without documentation: " + spec.path);
   keys_.push_back(std::move(spec));
 }

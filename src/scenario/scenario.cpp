@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -28,6 +29,13 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+std::string first_key_in(const ParameterRegistry& registry, const std::string& section) {
+  for (const auto& k : registry.keys()) {
+    if (k.path.compare(0, section.size() + 1, section + ".") == 0) return k.path;
+  }
+  return section;
+}
+
 std::string closest_key(const ParameterRegistry& registry, const std::string& path) {
   std::string best;
   std::size_t best_d = 4;  // suggest only near misses
@@ -39,6 +47,23 @@ std::string closest_key(const ParameterRegistry& registry, const std::string& pa
     }
   }
   return best;
+}
+
+// "fiber.stimuli[].amplitude" spelled with the indices of `path` ("fiber.stimuli[3].amplitud"):
+// the hint for a list item names the item the user wrote.
+std::string with_indices_of(const std::string& spec_path, const std::string& path) {
+  std::string out;
+  std::size_t from = 0;
+  for (const char c : spec_path) {
+    out += c;
+    if (c != '[') continue;
+    const auto open = path.find('[', from);
+    const auto close = open == std::string::npos ? open : path.find(']', open);
+    if (close == std::string::npos) continue;
+    out += path.substr(open + 1, close - open - 1);
+    from = close + 1;
+  }
+  return out;
 }
 
 // "fiber.stimuli[3].time" -> "fiber.stimuli[].time"
@@ -68,6 +93,12 @@ std::vector<std::string> split_path(const std::string& path) {
   return parts;
 }
 
+// The hint of an unknown key: the nearest declared key, in the spelling of `path`'s list items.
+std::string unknown_key_hint(const ParameterRegistry& registry, const std::string& path) {
+  const std::string near = closest_key(registry, spec_path_of(path));
+  return near.empty() ? "a key listed in docs/scenario.md" : "'" + with_indices_of(near, path) + "'?";
+}
+
 bool parse_integer(const std::string& text, long* out) {
   if (text.empty()) return false;
   errno = 0;
@@ -85,6 +116,26 @@ std::string kind_name(const YAML::Node& n) {
     case YAML::NodeType::Null: return "no value";
     default: return "'" + n.Scalar() + "'";
   }
+}
+
+// Where the second document of `text` starts: its first node, or else its '---' line.
+SourceLocation document_start(const std::string& text, const YAML::Node& document, const std::string& name) {
+  if (!document.Mark().is_null() && !document.IsNull()) {
+    return SourceLocation{name, document.Mark().line + 1, document.Mark().column + 1};
+  }
+  std::istringstream in(text);
+  std::string line;
+  int number = 0, markers = 0;
+  bool content = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.rfind("---", 0) == 0) {
+      if (content || ++markers > 1) return SourceLocation{name, number, 1};
+    } else if (!line.empty() && line[0] != '#' && line.find_first_not_of(" \t") != std::string::npos) {
+      content = true;
+    }
+  }
+  return SourceLocation{name, 1, 1};
 }
 
 }  // namespace
@@ -196,6 +247,18 @@ void ScenarioView::fail(const std::string& key, const std::string& what, const s
   throw InputError(location(key), path(key), what, expected);
 }
 
+void ScenarioView::check_readable_file(const std::string& key) const {
+  const std::string file = string(key);
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) fail(key, "'" + file + "' is a directory", "a file");
+  if (!std::ifstream(file)) {
+    fail(key, "cannot read '" + file + "'",
+         "a readable file (a relative path starts at the working directory)");
+  }
+  if (std::filesystem::file_size(file, ec) == 0 && !ec)
+    fail(key, "'" + file + "' is empty", "a file with data");
+}
+
 // ---------------------------------------------------------------- Scenario
 
 Scenario::Scenario(std::string file, YAML::Node root, const ParameterRegistry& registry)
@@ -211,6 +274,10 @@ Scenario::Scenario(const Scenario& other)
 
 Scenario Scenario::from_file(const std::string& file, const std::vector<std::string>& overrides,
                              const ParameterRegistry& registry) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError(file + ": the scenario is a directory (expected a YAML file, e.g. inputs/demo.yaml)");
+  }
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open the scenario file (expected a readable YAML file)");
   std::stringstream text;
@@ -220,14 +287,24 @@ Scenario Scenario::from_file(const std::string& file, const std::vector<std::str
 
 Scenario Scenario::from_text(const std::string& text, const std::string& name,
                              const std::vector<std::string>& overrides, const ParameterRegistry& registry) {
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(SourceLocation{name, e.mark.line + 1, e.mark.column + 1}, "",
                      "YAML syntax error: " + e.msg);
   }
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (documents.size() > 1) {
+    // yaml-cpp would read the first document only: the rest would be ignored silently.
+    throw InputError(document_start(text, documents[1], name), "",
+                     "a second YAML document (after '---'): the scenario is one document",
+                     "one map of sections, without a second '---'");
+  }
+  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  if (root.IsNull()) {
+    throw InputError(SourceLocation{name, 1, 1}, "", "the scenario file is empty",
+                     "a map of sections, e.g. inputs/demo.yaml; write {} to run on the defaults");
+  }
   if (!root.IsMap()) {
     throw InputError(SourceLocation{name, root.Mark().line + 1, root.Mark().column + 1}, "",
                      "the scenario is " + kind_name(root), "a map of sections");
@@ -241,6 +318,9 @@ Scenario Scenario::from_text(const std::string& text, const std::string& name,
 SourceLocation Scenario::location_of(const YAML::Node& node, const std::string& path) const {
   for (const auto& [p, loc] : override_locations_) {
     if (path == p || path.compare(0, p.size() + 1, p + ".") == 0) return loc;
+  }
+  for (const auto& [p, loc] : override_locations_) {  // a section that only an override created
+    if (node.Mark().is_null() && !path.empty() && p.compare(0, path.size() + 1, path + ".") == 0) return loc;
   }
   const YAML::Mark m = node.Mark();
   if (m.is_null()) return SourceLocation{file_, 1, 1};
@@ -256,10 +336,14 @@ void Scenario::apply_override(const std::string& text, int index) {
   const std::string path = text.substr(0, eq);
   const std::string value = text.substr(eq + 1);
   where.column = static_cast<int>(eq) + 2;
+  if (registry_->is_section(spec_path_of(path))) {
+    throw InputError(
+        SourceLocation{"--set", index, 1}, path, "is a section, not a key",
+        "a key in it, e.g. " + with_indices_of(first_key_in(*registry_, spec_path_of(path)), path));
+  }
   if (!registry_->find(spec_path_of(path))) {
-    const std::string near = closest_key(*registry_, spec_path_of(path));
     throw InputError(SourceLocation{"--set", index, 1}, path, "unknown key",
-                     near.empty() ? "a key listed in docs/scenario.md" : "'" + near + "'?");
+                     unknown_key_hint(*registry_, path));
   }
   YAML::Node parsed;
   try {
@@ -316,9 +400,7 @@ void Scenario::validate_map(const YAML::Node& map, const std::string& prefix,
       }
       validate_map(it->second, path + ".", spec_path + ".");
     } else {
-      const std::string near = closest_key(*registry_, spec_path);
-      throw InputError(key_loc, path, "unknown key",
-                       near.empty() ? "a key listed in docs/scenario.md" : "'" + near + "'?");
+      throw InputError(key_loc, path, "unknown key", unknown_key_hint(*registry_, path));
     }
   }
   // Required keys directly in this map (sections are checked when present or when required below).
@@ -366,8 +448,13 @@ void Scenario::validate_value(const YAML::Node& node, const KeySpec& spec, const
       v = *q;
     }
     if (!spec.range.contains(v)) {
+      std::string hint;
+      if (spec.dimension == Dimension::fraction && n.Scalar().find('%') == std::string::npos && v > 1.0 &&
+          spec.range.contains(v / 100.0)) {
+        hint = "; write " + n.Scalar() + " % for a percentage";  // `level: 30` meant 30 %
+      }
       throw InputError(here, path, "'" + n.Scalar() + "' is out of range",
-                       spec.range.describe(spec.dimension));
+                       spec.range.describe(spec.dimension) + hint);
     }
   };
   switch (spec.kind) {

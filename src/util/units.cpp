@@ -1,10 +1,12 @@
 #include "muscle_emg/util/units.hpp"
 
 #include <array>
-#include <span>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
+#include <span>
 #include <utility>
 
 namespace muscle_emg {
@@ -75,16 +77,33 @@ std::string accepted_units(Dimension d) {
 std::optional<double> parse_quantity(std::string_view text, Dimension d, std::string* why) {
   text = trim(text);
   const std::string buffer(text);
+  // YAML's spellings of infinity and NaN (.inf, -.Inf, .NaN ...) are no values either.
+  const std::string_view word = !text.empty() && (text[0] == '-' || text[0] == '+') ? text.substr(1) : text;
+  for (const std::string_view special : {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"}) {
+    if (word.substr(0, special.size()) == special) {
+      if (why) *why = "not a finite number";
+      return std::nullopt;
+    }
+  }
   char* end = nullptr;
+  errno = 0;
   const double value = std::strtod(buffer.c_str(), &end);
   if (end == buffer.c_str()) {
     if (why) *why = "not a number";
     return std::nullopt;
   }
+  // strtod reads "inf", "nan" and overflows ("1e999") to infinity: none is a value of a
+  // quantity, and each would only fail later (a time loop without end, NaN fields).
+  const bool overflow = errno == ERANGE && std::abs(value) > 1.0;
+  const auto finite = [&](double v) -> std::optional<double> {
+    if (std::isfinite(v) && !overflow) return v;
+    if (why) *why = "not a finite number";
+    return std::nullopt;
+  };
   const std::string_view unit = trim(std::string_view(buffer).substr(end - buffer.c_str()));
-  if (unit.empty()) return value;  // a bare number is in the internal unit
+  if (unit.empty()) return finite(value);  // a bare number is in the internal unit
   for (const auto& u : units_of(d)) {
-    if (u.symbol == unit) return value * u.to_internal;
+    if (u.symbol == unit) return finite(value * u.to_internal);
   }
   if (why) {
     *why = d == Dimension::none ? "a plain number takes no unit"

@@ -14,19 +14,21 @@ namespace muscle_emg {
 void ElectrodeParameters::declare(ParameterRegistry& r) {
   r.records("electrodes.needles", "Point electrodes inside the mesh (intramuscular EMG); none by default.");
   r.string("electrodes.needles[].name", std::nullopt, "Name of the needle electrode.");
-  r.reals("electrodes.needles[].position", Dimension::length, {}, Range::any(),
-          "Position [x, y, z] of the electrode.");
+  r.reals("electrodes.needles[].position", Dimension::length, {}, Range::magnitude(1000),
+          "Position [x, y, z] of the electrode; within 10 m of the origin (far outside any mesh).");
   r.records("electrodes.grids", "Electrode grids on a lateral surface face (HD-EMG); none by default.");
   r.string("electrodes.grids[].name", std::nullopt, "Name of the grid.");
   r.choice("electrodes.grids[].face", {"x-", "x+", "y-", "y+"}, "y+",
            "Surface face of the 3D mesh the grid lies on (y+: the top).");
-  r.integer("electrodes.grids[].rows", 8, Range::at_least(1), "Electrode rows, along the fibers (z).");
-  r.integer("electrodes.grids[].columns", 8, Range::at_least(1), "Electrode columns, across the fibers.");
-  r.real("electrodes.grids[].spacing", Dimension::length, 0.4, Range::positive(),
-         "Centre-to-centre distance of neighbouring electrodes.");
-  r.reals("electrodes.grids[].centre", Dimension::length, {}, Range::any(),
+  r.integer("electrodes.grids[].rows", 8, Range::at_least(1, 1000),
+            "Electrode rows, along the fibers (z); at most 1000 (HD-EMG grids have up to about 30).");
+  r.integer("electrodes.grids[].columns", 8, Range::at_least(1, 1000),
+            "Electrode columns, across the fibers; at most 1000, as rows.");
+  r.real("electrodes.grids[].spacing", Dimension::length, 0.4, Range::between(1e-4, 100),
+         "Centre-to-centre distance of neighbouring electrodes; 1 um to 1 m, as the muscle's extent.");
+  r.reals("electrodes.grids[].centre", Dimension::length, {}, Range::magnitude(1000),
           "Grid centre [across, along]: the in-face coordinate across the fibers (x on y faces, y on x "
-          "faces) and z; default the face's middle.");
+          "faces) and z; default the face's middle. Within 10 m, as a needle.");
   r.real("electrodes.grids[].orientation", Dimension::none, 0.0, Range::between(-360, 360),
          "Rotation of the grid in its face [degrees]; 0 puts the rows along the fibers.");
   r.choice("electrodes.grids[].montage", {"monopolar", "bipolar"}, "bipolar",

@@ -1,5 +1,6 @@
 #include "muscle_emg/volume/extracellular_potential.hpp"
 
+#include "muscle_emg/scenario/petsc_options.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
 #include "muscle_emg/util/error.hpp"
 #include "muscle_emg/volume/hexahedral_elements.hpp"
@@ -7,12 +8,15 @@
 namespace muscle_emg {
 
 void VolumeParameters::declare(ParameterRegistry& r) {
-  r.real("volume.dt", Dimension::time, 0.5, Range::positive(),
-         "Interval between 3D phi_e solves and electrode samples (0.5 ms gives a 2 kHz EMG).");
-  r.reals("volume.sigma_i", Dimension::conductivity, {8.93, 0.893}, Range::non_negative(),
-          "Intracellular conductivity [along, across] the fibers in the muscle (0 in passive layers).");
-  r.reals("volume.sigma_e", Dimension::conductivity, {6.7, 6.7}, Range::positive(),
-          "Extracellular conductivity [along, across] the fibers in the muscle.");
+  r.real("volume.dt", Dimension::time, 0.5, Range::between(1e-6, 3.6e6),
+         "Interval between 3D phi_e solves and electrode samples (0.5 ms gives a 2 kHz EMG; at most one "
+         "solve per splitting step); 1 ns to 1 h, and at most 10^7 solves per run.");
+  r.reals("volume.sigma_i", Dimension::conductivity, {8.93, 0.893}, Range::non_negative(1000),
+          "Intracellular conductivity [along, across] the fibers in the muscle (0 in passive layers); at "
+          "most 1000 mS/cm, 20 times sea water.");
+  r.reals("volume.sigma_e", Dimension::conductivity, {6.7, 6.7}, Range::between(0.01, 1000),
+          "Extracellular conductivity [along, across] the fibers in the muscle; 0.01 to 1000 mS/cm, as the "
+          "tissue layers'.");
   r.choice(
       "volume.preconditioner", {"gamg", "hypre"}, "gamg",
       "AMG preconditioner of the phi_e GMRES solve: PETSc GAMG (measured fastest here) or hypre BoomerAMG.");
@@ -20,7 +24,8 @@ void VolumeParameters::declare(ParameterRegistry& r) {
          "Relative tolerance of the phi_e solve (preconditioned residual).");
   r.string(
       "volume.petsc", std::string(""),
-      "Extra PETSc options of the phi_e solve without prefix, e.g. \"-ksp_monitor\" (applied as -phie_*).");
+      "Extra PETSc options of the phi_e solve without prefix, e.g. \"-ksp_monitor\" (applied as -phie_*; "
+      "checked by a trial solve before the run).");
 }
 
 VolumeParameters VolumeParameters::from(const ScenarioView& s) {
@@ -38,6 +43,12 @@ VolumeParameters VolumeParameters::from(const ScenarioView& s) {
   p.solver.preconditioner = s.string("volume.preconditioner");
   p.solver.rtol = s.real("volume.rtol");
   p.solver.petsc_options = s.string("volume.petsc");
+  check_petsc_options(s, "volume.petsc", p.solver.prefix, [&](KSP ksp) {
+    MUSCLE_EMG_PETSC(KSPSetType(ksp, KSPGMRES));
+    PC pc = nullptr;
+    MUSCLE_EMG_PETSC(KSPGetPC(ksp, &pc));
+    MUSCLE_EMG_PETSC(PCSetType(pc, p.solver.preconditioner == "hypre" ? PCHYPRE : PCGAMG));
+  });
   return p;
 }
 

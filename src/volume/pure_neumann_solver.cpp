@@ -6,17 +6,6 @@
 
 namespace muscle_emg {
 
-void insert_prefixed_options(const std::string& prefix, const std::string& options) {
-  std::istringstream in(options);
-  std::string token, text;
-  while (in >> token) {
-    const bool option =
-        token.size() > 1 && token[0] == '-' && (std::isalpha(static_cast<unsigned char>(token[1])));
-    text += (option ? "-" + prefix + token.substr(1) : token) + " ";
-  }
-  if (!text.empty()) MUSCLE_EMG_PETSC(PetscOptionsInsertString(nullptr, text.c_str()));
-}
-
 PureNeumannSolver::PureNeumannSolver(PetscMat A, const HexElements& elements, const KrylovParameters& p)
     : A_(std::move(A)) {
   MPI_Comm comm = PetscObjectComm(reinterpret_cast<PetscObject>(A_.get()));

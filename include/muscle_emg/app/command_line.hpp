@@ -14,8 +14,7 @@ struct CommandLine {
   std::string output_dir;              ///< empty: the scenario's output.directory
   bool dry_run = false;
   int dry_run_ranks = 0;  ///< --ranks N with --dry-run: size a job of N ranks (0: this job's)
-  bool exit_now = false;  ///< --help, --version, --scenario-reference: done after printing
-  int exit_status = 0;
+  bool exit_now = false;  ///< --help, --version, --scenario-reference: done after printing (exit 0)
 
   /// Parses argv; prints help/version/reference itself (rank 0). Throws InputError on misuse.
   static CommandLine parse(int argc, char** argv);

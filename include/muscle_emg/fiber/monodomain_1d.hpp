@@ -78,9 +78,6 @@ class Monodomain1D {
   const MonodomainParameters& parameters() const { return parameters_; }
   /// petsc_cg: Krylov iterations of the last step (thomas: 0).
   PetscInt last_iterations() const { return last_iterations_; }
-  /// Local fibers (nx ny) and local nodes per fiber (nz).
-  PetscInt local_fibers() const { return fibers_; }
-  PetscInt local_slices() const { return slices_; }
   /// Arrays of 8-byte values per local node this solver keeps (for the memory figures).
   int values_per_node() const;
 

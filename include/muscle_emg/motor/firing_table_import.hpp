@@ -56,6 +56,10 @@ class FiringTable {
 /// "no MU"); InputError otherwise. Not collective: each rank streams the file and keeps its own.
 std::vector<int> read_fiber_distribution(const std::string& path, const FiberColumns& columns, int mu_count);
 
+/// Reads an opendihu `MU_fibre_distribution` file through and throws its InputError (empty, or
+/// an entry outside 1..mu_count + 1), keeping nothing: the check before a run.
+void check_fiber_distribution(const std::string& path, int mu_count);
+
 /// Firings from a CSV `mu,time` (MU 0-based, time [ms]); InputError on malformed lines or an
 /// MU outside 0..mu_count-1. Only firings in [0, end_time) are kept.
 FiringTimes read_firing_csv(const std::string& path, int mu_count, double end_time);

@@ -76,8 +76,6 @@ class MotorUnits {
   PetscInt junction_node(PetscInt i, PetscInt j) const {
     return junction_[static_cast<std::size_t>(columns().local_index(i, j))];
   }
-  /// Junction nodes of the local columns, i fastest.
-  const std::vector<PetscInt>& local_junction_nodes() const { return junction_; }
   /// The fiber nodes {first, last} a firing stimulates around junction node k: `stimulus.nodes`
   /// consecutive nodes centred at k, shifted to stay on the fiber.
   std::array<PetscInt, 2> stimulated_nodes(PetscInt k) const;

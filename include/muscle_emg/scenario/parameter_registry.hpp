@@ -19,19 +19,27 @@ namespace muscle_emg {
 
 enum class ValueKind { real, integer, boolean, string, choice, real_list, integer_list, records };
 
-/// Closed or open bounds of a number, in internal units.
+/// Closed or open bounds of a number, in internal units. Every number key is bounded on both
+/// sides (the registry refuses an unbounded declaration): by what the build can hold and by
+/// what is physically meaningful, with the reason in the key's documentation.
 struct Range {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
+  double min = 0.0;
+  double max = 0.0;
   bool min_open = false;
   bool max_open = false;
 
-  static Range any() { return {}; }
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity()}; }
-  static Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity()}; }
+  /// (0, max]
+  static Range positive(double max) { return {0.0, max, true, false}; }
+  /// [0, max]
+  static Range non_negative(double max) { return {0.0, max}; }
+  /// [lo, max]
+  static Range at_least(double lo, double max) { return {lo, max}; }
+  /// [lo, hi]
   static Range between(double lo, double hi) { return {lo, hi}; }
+  /// [-bound, bound]
+  static Range magnitude(double bound) { return {-bound, bound}; }
 
+  bool bounded() const;
   bool contains(double v) const;
   /// Human-readable, e.g. "> 0", "in [1, 100]", "any number".
   std::string describe(Dimension d) const;

@@ -39,6 +39,20 @@ class ScenarioView {
   /// Throws InputError pointing at `key`: for checks that involve several keys.
   [[noreturn]] void fail(const std::string& key, const std::string& what,
                          const std::string& expected = "") const;
+  /// Fails (at `key`) unless the string key names a readable, non-empty regular file: files a
+  /// scenario names are found missing before the run creates anything.
+  void check_readable_file(const std::string& key) const;
+  /// Runs `read` (which reads the file that string key `key` names) and turns its InputError
+  /// ("FILE:LINE: what") into one located at `key`.
+  template <class Read>
+  void check_file_content(const std::string& key, Read&& read) const {
+    check_readable_file(key);
+    try {
+      read();
+    } catch (const InputError& e) {
+      fail(key, e.what());
+    }
+  }
   /// The full key path, e.g. "fiber.stimuli[1].time".
   std::string path(const std::string& key) const;
 
@@ -72,7 +86,6 @@ class Scenario : public ScenarioView {
   Scenario& operator=(const Scenario&) = delete;
 
   const std::string& file() const { return file_; }
-  const ParameterRegistry& registry() const { return *registry_; }
   /// Every declared key with its value in internal units (defaults included): the echo
   /// that summary.json carries.
   nlohmann::json resolved() const;

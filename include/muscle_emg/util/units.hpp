@@ -47,8 +47,9 @@ std::string_view internal_unit(Dimension d);
 std::string accepted_units(Dimension d);
 
 /// Parses "<number> [unit]" into internal units. A bare number is already in internal units.
-/// Returns std::nullopt when the text is not a number or the unit does not fit `d`;
-/// `why` then says which.
+/// Returns std::nullopt when the text is not a number, not a finite one (inf, nan, .inf,
+/// 1e999, or a value that overflows on conversion) or the unit does not fit `d`; `why` then
+/// says which.
 std::optional<double> parse_quantity(std::string_view text, Dimension d, std::string* why = nullptr);
 
 }  // namespace muscle_emg

@@ -47,7 +47,6 @@ class ExtracellularPotential {
 
   /// The latest phi_e [mV] (zero volume mean), a global Vec of volume_dm().
   Vec phi_e() const { return phi_e_; }
-  Mat intracellular_matrix() const { return B_; }
   const PureNeumannSolver& solver() const { return *solver_; }
   long total_iterations() const { return total_iterations_; }
   long solves() const { return solves_; }

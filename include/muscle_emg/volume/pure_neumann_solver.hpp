@@ -12,6 +12,7 @@
 
 #include <string>
 
+#include "muscle_emg/scenario/petsc_options.hpp"
 #include "muscle_emg/util/petsc.hpp"
 #include "muscle_emg/volume/hexahedral_elements.hpp"
 
@@ -23,11 +24,6 @@ struct KrylovParameters {
   std::string prefix = "phie_";         ///< PETSc options prefix of the KSP
   std::string petsc_options;            ///< extra PETSc options, given without the prefix
 };
-
-/// Inserts `options` ("-ksp_rtol 1e-8 -pc_type gamg") into PETSc's options database with
-/// `prefix` put after each option's dash ("-phie_ksp_rtol 1e-8 ..."). Not collective, but
-/// call it on every rank with the same text.
-void insert_prefixed_options(const std::string& prefix, const std::string& options);
 
 class PureNeumannSolver {
  public:

@@ -32,7 +32,7 @@ printf 'fibers:\n  count_x: 8\n' > stride.yaml
 
 expect_error syntax "syntax.yaml:3:" syntax.yaml
 expect_error type "type.yaml:2:11: geometry.length: 'two cm': not a number (expected number [cm]" type.yaml
-expect_error range "range.yaml:2:11: geometry.length: '-2 cm' is out of range (expected > 0 cm)" range.yaml
+expect_error range "range.yaml:2:11: geometry.length: '-2 cm' is out of range (expected in [0.0001, 100] cm)" range.yaml
 expect_error unknown "unknown.yaml:2:3: geometry.lenght: unknown key (expected 'geometry.length'?)" unknown.yaml
 expect_error unit "unit.yaml:2:11: geometry.length: '2 s': unit 's' is not a unit of this quantity" unit.yaml
 expect_error stride "stride.yaml:2:12: fibers.count_x: 8 fibers do not fill whole 3D elements" stride.yaml

@@ -1,1 +1,2 @@
 muscle_emg_unit_test(test_scenario test_scenario.cpp)
+muscle_emg_unit_test(test_petsc_options test_petsc_options.cpp)

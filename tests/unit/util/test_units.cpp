@@ -34,3 +34,16 @@ TEST_CASE("wrong units and non-numbers are rejected with a reason", "[units]") {
   CHECK_FALSE(parse_quantity("3 ms", Dimension::none, &why));
   CHECK(accepted_units(Dimension::time).find("us") != std::string::npos);
 }
+
+TEST_CASE("infinities, NaNs and overflows are no quantities", "[units]") {
+  std::string why;
+  for (const char* text :
+       {"inf", "-inf", "INF", "nan", "NaN", "1e999", "-1e400", ".inf", "-.inf", ".NaN", "inf ms"}) {
+    CAPTURE(text);
+    CHECK_FALSE(parse_quantity(text, Dimension::time, &why));
+    CHECK(why == "not a finite number");
+  }
+  CHECK_FALSE(parse_quantity("1e307 s", Dimension::time, &why));  // finite, but not in ms
+  CHECK(why == "not a finite number");
+  CHECK(*parse_quantity("1e-300", Dimension::time) == 1e-300);  // tiny is finite: ranges judge it
+}

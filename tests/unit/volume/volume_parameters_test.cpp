@@ -71,20 +71,3 @@ TEST_CASE("electrode keys: needles, grids with their defaults, bad positions") {
       InputError);
   CHECK_THROWS_AS(parse("electrodes:\n  grids:\n    - {name: g, face: z+}\n"), InputError);
 }
-
-TEST_CASE("PETSc options pass through under the prefix; negative values stay values") {
-  insert_prefixed_options("unit_", "-ksp_rtol 1e-6 -ksp_atol -1e-3 -pc_type jacobi -ksp_monitor");
-  PetscReal rtol = 0, atol = 0;
-  PetscBool found = PETSC_FALSE;
-  MUSCLE_EMG_PETSC(PetscOptionsGetReal(nullptr, "unit_", "-ksp_rtol", &rtol, &found));
-  CHECK(found);
-  CHECK(rtol == 1e-6);
-  MUSCLE_EMG_PETSC(PetscOptionsGetReal(nullptr, "unit_", "-ksp_atol", &atol, &found));
-  CHECK(atol == -1e-3);
-  MUSCLE_EMG_PETSC(PetscOptionsHasName(nullptr, "unit_", "-ksp_monitor", &found));
-  CHECK(found);
-  MUSCLE_EMG_PETSC(PetscOptionsHasName(nullptr, nullptr, "-ksp_rtol", &found));
-  CHECK(!found);
-  for (const char* name : {"-unit_ksp_rtol", "-unit_ksp_atol", "-unit_pc_type", "-unit_ksp_monitor"})
-    MUSCLE_EMG_PETSC(PetscOptionsClearValue(nullptr, name));
-}
