@@ -57,16 +57,24 @@ int main(int argc, char** argv) {
     } else if (simulation && cli->dry_run) {
       simulation->report_dry_run(std::cout);
     } else if (simulation) {
-      simulation->run();
+      status = simulation->run();
     }
+  } catch (const InputError& e) {
+    // From the run's own collective checks (a checkpoint that does not fit): every rank met it.
+    if (rank == 0) std::cerr << "error: " << e.what() << '\n';
+    status = 2;
+  } catch (const CollectiveError& e) {
+    // Every rank met it together and flushed its output: one message, exit 1.
+    if (rank == 0) std::cerr << "error: " << e.what() << '\n';
+    status = 1;
   } catch (const std::exception& e) {
-    // A failure during the run may strike one rank while the others wait in a collective
-    // call: report it and take the whole job down rather than hang. (An InputError here is
-    // a check that the input phase missed; it still exits 2.)
-    const bool input = dynamic_cast<const InputError*>(&e) != nullptr;
-    std::cerr << "error: " << (input ? "" : "[rank " + std::to_string(rank) + "] ") << e.what() << std::endl;
-    MPI_Abort(PETSC_COMM_WORLD, input ? 2 : 1);
+    // A runtime failure may strike one rank while the others wait in a collective call:
+    // report it and take the whole job down rather than hang.
+    std::cerr << "error: [rank " << rank << "] " << e.what() << std::endl;
+    MPI_Abort(PETSC_COMM_WORLD, 1);
   }
+  int worst = status;
+  MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MAX, PETSC_COMM_WORLD);
   PetscFinalize();
-  return status;
+  return worst;
 }

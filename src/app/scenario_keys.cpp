@@ -69,6 +69,14 @@ void check_run_lengths(const ScenarioView& s) {
              fmt::format("at most {:.0e} per run: >= {}", i.max_count, duration_text(end / i.max_count)));
     }
   }
+  const double checkpoint = s.real("checkpoint.interval");
+  if (checkpoint > 0 && end / checkpoint > max_checkpoints) {
+    s.fail(
+        "checkpoint.interval",
+        fmt::format("{:.3g} checkpoints in simulation.end_time = {}", end / checkpoint, duration_text(end)),
+        fmt::format("0, or at most {:.0e} per run: >= {}", max_checkpoints,
+                    duration_text(end / max_checkpoints)));
+  }
   // Firings are drawn for the whole run up front and kept on every rank: bound their count by
   // what the rates can give (recruitment: every MU at its peak rate; a table: a firing per row).
   if (s.boolean("motor_units.enabled")) {
