@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// The command line: `muscle-emg SCENARIO.yaml [--set key.path=value ...] [--output DIR]
-/// [--dry-run [--ranks N]] [--restart DIR] [--overwrite]`, plus `--help`, `--version` and `--scenario-reference`.
+/// [--dry-run [--ranks N]] [--restart DIR] [--overwrite]`, plus `--help`, `--version` and
+/// `--scenario-reference`.
 
 #include <string>
 #include <vector>
@@ -16,8 +17,7 @@ struct CommandLine {
   bool overwrite = false;              ///< --overwrite: replace an earlier run's output directory
   bool dry_run = false;
   int dry_run_ranks = 0;  ///< --ranks N with --dry-run: size a job of N ranks (0: this job's)
-  bool exit_now = false;  ///< --help, --version, --scenario-reference: done after printing
-  int exit_status = 0;
+  bool exit_now = false;  ///< --help, --version, --scenario-reference: done after printing (exit 0)
 
   /// Parses argv; prints help/version/reference itself (rank 0). Throws InputError on misuse.
   static CommandLine parse(int argc, char** argv);

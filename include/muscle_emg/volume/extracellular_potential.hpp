@@ -48,6 +48,7 @@ class ExtracellularPotential {
   /// The latest phi_e [mV] (zero volume mean), a global Vec of volume_dm(). The next solve
   /// starts from it: with the counters below, the time-varying state of this class.
   Vec phi_e() const { return phi_e_; }
+  /// B = K(sigma_i), the right-hand side's operator (the lead fields compose with it).
   Mat intracellular_matrix() const { return B_; }
   const PureNeumannSolver& solver() const { return *solver_; }
   PureNeumannSolver& solver() { return *solver_; }
