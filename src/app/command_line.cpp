@@ -14,9 +14,10 @@ CommandLine CommandLine::parse(int argc, char** argv) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   CommandLine cl;
-  CLI::App app{"muscle-emg: simulates the electrical activation of a skeletal muscle and its EMG.\n"
-               "Run under mpirun or srun; every setting is in the YAML scenario (docs/scenario.md).",
-               "muscle-emg"};
+  CLI::App app{
+      "muscle-emg: simulates the electrical activation of a skeletal muscle and its EMG.\n"
+      "Run under mpirun or srun; every setting is in the YAML scenario (docs/scenario.md).",
+      "muscle-emg"};
   bool version = false;
   bool reference = false;
   app.add_option("scenario", cl.scenario_file, "The scenario (YAML) to run");

@@ -3,9 +3,9 @@
 #include "muscle_emg/app/simulation.hpp"
 #include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
+#include "muscle_emg/motor/motor_units.hpp"
 #include "muscle_emg/volume/electrodes.hpp"
 #include "muscle_emg/volume/extracellular_potential.hpp"
-#include "muscle_emg/motor/motor_units.hpp"
 
 namespace muscle_emg {
 

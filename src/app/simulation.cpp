@@ -2,9 +2,9 @@
 
 #include <petscsys.h>
 
+#include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 #include <iostream>
 
 #include "muscle_emg/app/emg_phase.hpp"
@@ -13,8 +13,8 @@
 #include "muscle_emg/io/emg_file.hpp"
 #include "muscle_emg/io/grid_series.hpp"
 #include "muscle_emg/io/motor_unit_record.hpp"
-#include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/io/run_report.hpp"
+#include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/util/error.hpp"
 #include "muscle_emg/util/phase_timer.hpp"
 #include "muscle_emg/volume/fiber_to_volume.hpp"
@@ -116,7 +116,8 @@ void Simulation::run() {
     auto scope = timer.scope("output");
     write_motor_units_h5(dir + "/motor_units.h5", *motor_units, mesh->geometry(), comm_);
     write_firings_csv(dir + "/firings.csv", motor_units->firing_times(), comm_);
-    log.info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv", motor_units->pool().count()));
+    log.info(fmt::format("motor units: {} MUs, ground truth in motor_units.h5 and firings.csv",
+                         motor_units->pool().count()));
   }
 
   // The fibers: stimuli scheduled on each rank's own nodes, all nodes at rest at t = 0.
@@ -126,8 +127,9 @@ void Simulation::run() {
     auto scope = timer.scope("init");
     stimulation = std::make_unique<Stimulation>(mesh->fiber_box());
     stimulation->schedule(fiber_parameters_.stimuli, mesh->sizes().fiber_nodes);
-    fibers = std::make_unique<OperatorSplitting>(mesh->fiber_dm(), fiber_parameters_.cell, fiber_parameters_.diffusion,
-                                                 fiber_parameters_.splitting, *stimulation, &timer);
+    fibers = std::make_unique<OperatorSplitting>(mesh->fiber_dm(), fiber_parameters_.cell,
+                                                 fiber_parameters_.diffusion, fiber_parameters_.splitting,
+                                                 *stimulation, &timer);
   }
   // Motor units drive the fibers: each firing stimulates its MU's fibers at their junctions,
   // handed to the Stimulation in windows ahead of the time loop.
@@ -152,10 +154,12 @@ void Simulation::run() {
   {
     auto scope = timer.scope("output");
     if (run_parameters_.write_fibers) {
-      fibers_out = std::make_unique<GridSeries>(dir, "fibers", mesh->fiber_dm(), GridSeries::Topology::fibers, mesh->comm());
+      fibers_out = std::make_unique<GridSeries>(dir, "fibers", mesh->fiber_dm(), GridSeries::Topology::fibers,
+                                                mesh->comm());
     }
     if (run_parameters_.write_volume) {
-      volume_out = std::make_unique<GridSeries>(dir, "volume", mesh->volume_dm(), GridSeries::Topology::hexahedra, mesh->comm());
+      volume_out = std::make_unique<GridSeries>(dir, "volume", mesh->volume_dm(),
+                                                GridSeries::Topology::hexahedra, mesh->comm());
       std::vector<double> tissue;
       const GridBox& e = volume_out->element_box();
       for (PetscInt k = 0; k < e.nz; ++k)
@@ -197,12 +201,15 @@ void Simulation::run() {
   // Output times, 3D solve times and the end fall on the nearest splitting step (the end on
   // the next one), each written with its true time.
   const auto steps = static_cast<long>(std::ceil(run_parameters_.end_time / dt - 1e-9));
-  auto output_step = [&](long k) { return std::llround(static_cast<double>(k) * run_parameters_.output_interval / dt); };
+  auto output_step = [&](long k) {
+    return std::llround(static_cast<double>(k) * run_parameters_.output_interval / dt);
+  };
   auto solve_step = [&](long k) { return std::llround(static_cast<double>(k) * volume_parameters_.dt / dt); };
   long outputs = 1, solves = 1;
-  log.info(fmt::format("fibers: {} splitting, dt_0D {:g} us, dt_1D {:g} us, dt {:g} us, {} steps",
-                       fiber_parameters_.splitting.scheme == SplittingParameters::Scheme::strang ? "Strang" : "Godunov",
-                       1e3 * fiber_parameters_.splitting.dt_0d, 1e3 * fiber_parameters_.splitting.dt_1d, 1e3 * dt, steps));
+  log.info(fmt::format(
+      "fibers: {} splitting, dt_0D {:g} us, dt_1D {:g} us, dt {:g} us, {} steps",
+      fiber_parameters_.splitting.scheme == SplittingParameters::Scheme::strang ? "Strang" : "Godunov",
+      1e3 * fiber_parameters_.splitting.dt_0d, 1e3 * fiber_parameters_.splitting.dt_1d, 1e3 * dt, steps));
   probes.record(0.0, fibers->vm());
   try {
     solve_phi_e(0.0);
@@ -240,17 +247,21 @@ void Simulation::run() {
   summary["scenario_file"] = scenario_.file();
   summary["scenario"] = scenario_.resolved();
   summary["ranks"] = ranks_;
-  summary["decomposition"] = {{"px", mesh->decomposition().px}, {"py", mesh->decomposition().py},
-                              {"pz", mesh->decomposition().pz}};
-  summary["dofs"] = {{"fiber_nodes", m.fiber_grid_nodes()}, {"0D", 4 * m.fiber_grid_nodes()},
-                     {"1D", m.fiber_grid_nodes()}, {"3D", m.volume_nodes()}};
+  summary["decomposition"] = {
+      {"px", mesh->decomposition().px}, {"py", mesh->decomposition().py}, {"pz", mesh->decomposition().pz}};
+  summary["dofs"] = {{"fiber_nodes", m.fiber_grid_nodes()},
+                     {"0D", 4 * m.fiber_grid_nodes()},
+                     {"1D", m.fiber_grid_nodes()},
+                     {"3D", m.volume_nodes()}};
   summary["phase_seconds"] = phase_summary(timer, comm_);
   summary["solver_iterations"] = {
       {"potential_flow", emg->flow.iterations()},
-      {"phi_e", {{"solves", emg->potential.solves()}, {"total", emg->potential.total_iterations()},
-                 {"mean", emg->potential.solves() ? static_cast<double>(emg->potential.total_iterations()) /
-                                                        static_cast<double>(emg->potential.solves())
-                                                  : 0.0}}}};
+      {"phi_e",
+       {{"solves", emg->potential.solves()},
+        {"total", emg->potential.total_iterations()},
+        {"mean", emg->potential.solves() ? static_cast<double>(emg->potential.total_iterations()) /
+                                               static_cast<double>(emg->potential.solves())
+                                         : 0.0}}}};
   summary["peak_memory_bytes"] = reduce_stats(peak_memory_bytes(), comm_);
   const bool cg = fiber_parameters_.diffusion.solver == MonodomainParameters::Solver::petsc_cg;
   summary["fiber"] = {{"solver", cg ? "petsc_cg" : "thomas"},
@@ -261,10 +272,12 @@ void Simulation::run() {
   for (const auto& [phase, stats] : summary["phase_seconds"].items()) {
     log.info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));
   }
-  log.info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average", emg->potential.solves(),
-                       summary["solver_iterations"]["phi_e"]["mean"].get<double>()));
-  log.info(fmt::format("output in {}: fibers.xdmf, volume.xdmf (ParaView: File > Open, pick the Xdmf3 reader), "
-                       "emg.h5 (scripts/plot_emg.py draws it)", dir));
+  log.info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average",
+                       emg->potential.solves(), summary["solver_iterations"]["phi_e"]["mean"].get<double>()));
+  log.info(
+      fmt::format("output in {}: fibers.xdmf, volume.xdmf (ParaView: File > Open, pick the Xdmf3 reader), "
+                  "emg.h5 (scripts/plot_emg.py draws it)",
+                  dir));
 }
 
 }  // namespace muscle_emg

@@ -57,7 +57,11 @@ GridSeries::GridSeries(const std::string& directory, const std::string& name, DM
     file_->write_box("/mesh/topology", element_counts_, element_box_, 2, connectivity.data());
   } else {
     element_counts_ = {M - 1, N - 1, P - 1};
-    element_box_ = {box_.xs, box_.ys, box_.zs, clip(box_.xs, box_.nx, M - 1), clip(box_.ys, box_.ny, N - 1),
+    element_box_ = {box_.xs,
+                    box_.ys,
+                    box_.zs,
+                    clip(box_.xs, box_.nx, M - 1),
+                    clip(box_.ys, box_.ny, N - 1),
                     clip(box_.zs, box_.nz, P - 1)};
     const GridBox& e = element_box_;
     for (PetscInt k = e.zs; k < e.zs + e.nz; ++k)
@@ -83,7 +87,8 @@ GridSeries::~GridSeries() {
   }
 }
 
-void GridSeries::write_cell_field(const std::string& name, const std::vector<double>& values, int components) {
+void GridSeries::write_cell_field(const std::string& name, const std::vector<double>& values,
+                                  int components) {
   MUSCLE_EMG_VERIFY(static_cast<PetscInt>(values.size()) == element_box_.count() * components,
                     "cell field " + name + " has the wrong local size");
   file_->write_box("/mesh/" + name, element_counts_, element_box_, components, values.data());
@@ -124,8 +129,8 @@ void GridSeries::write_xdmf() const {
   const int per_element = topology_ == Topology::fibers ? 2 : 8;
   const std::string h5 = name_ + ".h5:";
   auto item = [](const std::string& dims, const std::string& type, const std::string& path) {
-    return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + type + "\" Precision=\"8\" Format=\"HDF\">" +
-           path + "</DataItem>";
+    return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + type +
+           "\" Precision=\"8\" Format=\"HDF\">" + path + "</DataItem>";
   };
   auto dims = [](std::int64_t count, int components) {
     return components == 1 ? std::to_string(count) : std::to_string(count) + " " + std::to_string(components);
@@ -140,7 +145,8 @@ void GridSeries::write_xdmf() const {
       x << "   <Grid Name=\"" << name_ << "_" << s << "\" GridType=\"Uniform\">\n"
         << "    <Time Value=\"" << times_[s] << "\"/>\n";
       if (topology_ == Topology::fibers) {
-        x << "    <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << e << "\">";
+        x << "    <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << e
+          << "\">";
       } else {
         x << "    <Topology TopologyType=\"Hexahedron\" NumberOfElements=\"" << e << "\">";
       }

@@ -29,7 +29,8 @@ Hdf5File::Hdf5File(const std::string& path, Mode mode, MPI_Comm comm) : comm_(co
     file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
   }
   H5Pclose(access);
-  if (file_ < 0) throw RuntimeError("HDF5: cannot " + std::string(mode == Mode::create ? "create " : "open ") + path);
+  if (file_ < 0)
+    throw RuntimeError("HDF5: cannot " + std::string(mode == Mode::create ? "create " : "open ") + path);
   transfer_ = checked(H5Pcreate(H5P_DATASET_XFER), "transfer list");
   check(H5Pset_dxpl_mpio(transfer_, H5FD_MPIO_COLLECTIVE), "collective transfer");
 }
@@ -44,7 +45,8 @@ void Hdf5File::flush() { check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush"); }
 hid_t Hdf5File::create_dataset(const std::string& path, hid_t type, const std::vector<hsize_t>& dims) {
   const hid_t links = checked(H5Pcreate(H5P_LINK_CREATE), "link list");
   H5Pset_create_intermediate_group(links, 1);
-  const hid_t space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace");
+  const hid_t space =
+      checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace");
   const hid_t set = H5Dcreate2(file_, path.c_str(), type, space, links, H5P_DEFAULT, H5P_DEFAULT);
   H5Sclose(space);
   H5Pclose(links);
@@ -55,7 +57,8 @@ void Hdf5File::append_row(const std::string& path, const std::vector<double>& ro
                           const std::vector<std::int64_t>& row_shape) {
   hsize_t row_size = 1;
   for (const std::int64_t n : row_shape) row_size *= static_cast<hsize_t>(n);
-  MUSCLE_EMG_VERIFY(row_size > 0 && row.size() == row_size, "append_row: " + path + " has the wrong row size");
+  MUSCLE_EMG_VERIFY(row_size > 0 && row.size() == row_size,
+                    "append_row: " + path + " has the wrong row size");
   std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(1, 8192 / row_size)};
   for (const std::int64_t n : row_shape) {
     dims.push_back(static_cast<hsize_t>(n));
@@ -70,8 +73,8 @@ void Hdf5File::append_row(const std::string& path, const std::vector<double>& ro
     H5Pset_create_intermediate_group(links, 1);
     const hid_t layout = checked(H5Pcreate(H5P_DATASET_CREATE), "dataset creation list");
     check(H5Pset_chunk(layout, static_cast<int>(chunk.size()), chunk.data()), "chunk " + path);
-    const hid_t space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
-                                "dataspace");
+    const hid_t space =
+        checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()), "dataspace");
     set = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, links, layout, H5P_DEFAULT);
     H5Sclose(space);
     H5Pclose(layout);
@@ -137,13 +140,13 @@ void Hdf5File::write_box_typed(const std::string& path, const std::array<std::in
   H5Dclose(set);
 }
 
-void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global, const GridBox& box,
-                         int components, const double* data) {
+void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global,
+                         const GridBox& box, int components, const double* data) {
   write_box_typed(path, global, box, components, H5T_NATIVE_DOUBLE, data);
 }
 
-void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global, const GridBox& box,
-                         int components, const std::int64_t* data) {
+void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global,
+                         const GridBox& box, int components, const std::int64_t* data) {
   write_box_typed(path, global, box, components, H5T_NATIVE_INT64, data);
 }
 

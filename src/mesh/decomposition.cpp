@@ -41,9 +41,9 @@ Decomposition Decomposition::choose(int ranks, int ranks_per_node, int max_x, in
     }
   }
   if (!found) {
-    throw RuntimeError("cannot split the grid over " + std::to_string(ranks) +
-                       " ranks: at most " + std::to_string(max_x) + " x " + std::to_string(max_y) +
-                       " x " + std::to_string(max_z) + " parts fit, with the cuts along the fibers a divisor of " +
+    throw RuntimeError("cannot split the grid over " + std::to_string(ranks) + " ranks: at most " +
+                       std::to_string(max_x) + " x " + std::to_string(max_y) + " x " + std::to_string(max_z) +
+                       " parts fit, with the cuts along the fibers a divisor of " +
                        std::to_string(ranks_per_node) + " ranks per node (use fewer ranks or more fibers)");
   }
   return best;

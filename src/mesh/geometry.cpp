@@ -19,8 +19,7 @@ Point3 Geometry::muscle_point(double X, double Y, double z) const {
   return {R * u, R * v, z};
 }
 
-Point3 Geometry::layer_point(double X, double Y, double ox, double oy, double tx, double ty,
-                             double z) const {
+Point3 Geometry::layer_point(double X, double Y, double ox, double oy, double tx, double ty, double z) const {
   if (tx == 0.0 && ty == 0.0) return muscle_point(X, Y, z);
   if (p_.shape == Shape::cuboid) {
     const double sx = X < 0 ? -1.0 : 1.0;

@@ -30,8 +30,9 @@ void MeshParameters::declare(ParameterRegistry& r) {
             "Fiber spacings per 3D element edge across the fibers (paper: 3).");
   r.integer("volume.stride_along", 3, Range::at_least(1),
             "Fiber elements per 3D element along the fibers (paper: 3).");
-  r.records("tissue.layers",
-            "Passive layers around the muscle in x and y, inside out (e.g. fat, then skin); none by default.");
+  r.records(
+      "tissue.layers",
+      "Passive layers around the muscle in x and y, inside out (e.g. fat, then skin); none by default.");
   r.string("tissue.layers[].name", std::nullopt, "Name of the layer (e.g. fat, skin).");
   r.real("tissue.layers[].thickness", Dimension::length, std::nullopt, Range::positive(),
          "Thickness of the layer.");
@@ -63,16 +64,17 @@ MeshParameters MeshParameters::from(const ScenarioView& s) {
     const long n = s.integer(key);
     if ((n - 1) % p.stride_across != 0) {
       const long lo = (n - 1) / p.stride_across * p.stride_across + 1;
-      s.fail(key, std::to_string(n) + " fibers do not fill whole 3D elements of " +
-                      std::to_string(p.stride_across) + " fiber spacings",
+      s.fail(key,
+             std::to_string(n) + " fibers do not fill whole 3D elements of " +
+                 std::to_string(p.stride_across) + " fiber spacings",
              "volume.stride_across * E + 1, e.g. " + std::to_string(std::max(lo, 1L + p.stride_across)) +
                  " or " + std::to_string(lo + p.stride_across));
     }
   }
   if (p.fiber_elements % p.stride_along != 0) {
     s.fail("fibers.elements",
-           std::to_string(p.fiber_elements) + " is not a multiple of volume.stride_along = " +
-               std::to_string(p.stride_along),
+           std::to_string(p.fiber_elements) +
+               " is not a multiple of volume.stride_along = " + std::to_string(p.stride_along),
            "a multiple of " + std::to_string(p.stride_along));
   }
   if (p.geometry.shape == Shape::spindle && p.geometry.radius_end > p.geometry.radius_max) {
@@ -86,7 +88,9 @@ MeshParameters MeshParameters::from(const ScenarioView& s) {
                  static_cast<int>(s.integer("parallel.pz"))};
   const int given = (p.requested.px > 0) + (p.requested.py > 0) + (p.requested.pz > 0);
   if (given != 0 && given != 3) {
-    s.fail(given && p.requested.px == 0 ? "parallel.px" : p.requested.py == 0 ? "parallel.py" : "parallel.pz",
+    s.fail(given && p.requested.px == 0 ? "parallel.px"
+           : p.requested.py == 0        ? "parallel.py"
+                                        : "parallel.pz",
            "give all of parallel.px, py and pz, or none", "three positive integers, or all 0");
   }
   p.ranks_per_node = static_cast<int>(s.integer("parallel.ranks_per_node"));
@@ -127,7 +131,9 @@ std::array<PetscInt, 4> axis_ownership(PetscInt fibers, PetscInt stride, PetscIn
 }
 
 // Parts along an axis such that each holds at least one 3D node: at least `stride` fibers each.
-int max_parts(PetscInt fibers, PetscInt stride) { return static_cast<int>(std::max<PetscInt>(1, fibers / stride)); }
+int max_parts(PetscInt fibers, PetscInt stride) {
+  return static_cast<int>(std::max<PetscInt>(1, fibers / stride));
+}
 
 }  // namespace
 
@@ -160,7 +166,8 @@ Decomposition MuscleMesh::plan(const MeshParameters& p, int ranks, int ranks_per
     return d;
   }
   return Decomposition::choose(ranks, ranks_per_node, max_parts(m.fibers_x, p.stride_across),
-                               max_parts(m.fibers_y, p.stride_across), max_parts(m.fiber_nodes, p.stride_along));
+                               max_parts(m.fibers_y, p.stride_across),
+                               max_parts(m.fiber_nodes, p.stride_along));
 }
 
 std::array<GridBox, 2> MuscleMesh::boxes(const MeshParameters& p, const Decomposition& d, int ix, int iy,
@@ -208,16 +215,17 @@ MuscleMesh::MuscleMesh(const MeshParameters& parameters, MPI_Comm comm)
     vlz[r] = b[1].nz;
   }
   const MeshSizes& m = sizes_;
-  MUSCLE_EMG_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE,
-                                DMDA_STENCIL_STAR, m.fibers_x, m.fibers_y, m.fiber_nodes, d.px, d.py, d.pz, 1,
-                                1, flx.data(), fly.data(), flz.data(), fiber_dm_.out()));
+  MUSCLE_EMG_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_STAR,
+                                m.fibers_x, m.fibers_y, m.fiber_nodes, d.px, d.py, d.pz, 1, 1, flx.data(),
+                                fly.data(), flz.data(), fiber_dm_.out()));
   MUSCLE_EMG_PETSC(DMSetUp(fiber_dm_));
-  MUSCLE_EMG_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE,
-                                DMDA_STENCIL_BOX, m.volume_x, m.volume_y, m.volume_z, d.px, d.py, d.pz, 1, 1,
-                                vlx.data(), vly.data(), vlz.data(), volume_dm_.out()));
+  MUSCLE_EMG_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX,
+                                m.volume_x, m.volume_y, m.volume_z, d.px, d.py, d.pz, 1, 1, vlx.data(),
+                                vly.data(), vlz.data(), volume_dm_.out()));
   MUSCLE_EMG_PETSC(DMSetUp(volume_dm_));
 
-  for (auto [dm, box] : {std::pair{fiber_dm_.get(), &fiber_box_}, std::pair{volume_dm_.get(), &volume_box_}}) {
+  for (auto [dm, box] :
+       {std::pair{fiber_dm_.get(), &fiber_box_}, std::pair{volume_dm_.get(), &volume_box_}}) {
     MUSCLE_EMG_PETSC(DMDAGetCorners(dm, &box->xs, &box->ys, &box->zs, &box->nx, &box->ny, &box->nz));
   }
   set_fiber_coordinates();
@@ -265,7 +273,8 @@ int MuscleMesh::element_tissue(PetscInt ex, PetscInt ey) const {
   return static_cast<int>(parameters_.layers.size());
 }
 
-void MuscleMesh::locate_fiber_node(PetscInt i, PetscInt j, PetscInt k, PetscInt element[3], double ref[3]) const {
+void MuscleMesh::locate_fiber_node(PetscInt i, PetscInt j, PetscInt k, PetscInt element[3],
+                                   double ref[3]) const {
   const PetscInt s = parameters_.stride_across;
   const PetscInt sz = parameters_.stride_along;
   const PetscInt ex = std::min(i / s, sizes_.elements_x - 1);

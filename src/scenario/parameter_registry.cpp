@@ -1,7 +1,7 @@
 #include "muscle_emg/scenario/parameter_registry.hpp"
 
-#include <cmath>
 #include <yaml-cpp/yaml.h>
+#include <cmath>
 
 #include <sstream>
 
@@ -59,18 +59,25 @@ std::string KeySpec::type_description() const {
   const auto u = internal_unit(dimension);
   const std::string unit = u.empty() ? "" : " [" + std::string(u) + "]";
   switch (kind) {
-    case ValueKind::real: return "number" + unit;
-    case ValueKind::integer: return "integer";
-    case ValueKind::boolean: return "true or false";
-    case ValueKind::string: return "string";
+    case ValueKind::real:
+      return "number" + unit;
+    case ValueKind::integer:
+      return "integer";
+    case ValueKind::boolean:
+      return "true or false";
+    case ValueKind::string:
+      return "string";
     case ValueKind::choice: {
       std::string out = "one of: ";
       for (std::size_t i = 0; i < choices.size(); ++i) out += (i ? ", " : "") + choices[i];
       return out;
     }
-    case ValueKind::real_list: return "list of numbers" + unit;
-    case ValueKind::integer_list: return "list of integers";
-    case ValueKind::records: return "list of maps";
+    case ValueKind::real_list:
+      return "list of numbers" + unit;
+    case ValueKind::integer_list:
+      return "list of integers";
+    case ValueKind::records:
+      return "list of maps";
   }
   return "";
 }
@@ -124,8 +131,7 @@ void ParameterRegistry::reals(std::string path, Dimension d, std::vector<double>
 }
 
 void ParameterRegistry::integers(std::string path, std::vector<long> def, Range range, std::string doc) {
-  add({std::move(path), ValueKind::integer_list, Dimension::none, list_text(def), range, {},
-       std::move(doc)});
+  add({std::move(path), ValueKind::integer_list, Dimension::none, list_text(def), range, {}, std::move(doc)});
 }
 
 void ParameterRegistry::records(std::string path, std::string doc) {
@@ -170,8 +176,7 @@ std::string ParameterRegistry::markdown_reference() const {
     for (auto* text : {&type, &def, &allowed}) {
       for (std::size_t p = 0; (p = text->find('|', p)) != std::string::npos; p += 2) text->insert(p, "\\");
     }
-    os << "| `" << k.path << "` | " << type << " | `" << def << "` | " << allowed << " | " << k.doc
-       << " |\n";
+    os << "| `" << k.path << "` | " << type << " | `" << def << "` | " << allowed << " | " << k.doc << " |\n";
   }
   return os.str();
 }

@@ -80,10 +80,14 @@ bool parse_integer(const std::string& text, long* out) {
 
 std::string kind_name(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Null: return "no value";
-    default: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Null:
+      return "no value";
+    default:
+      return "'" + n.Scalar() + "'";
   }
 }
 
@@ -151,7 +155,8 @@ std::vector<double> ScenarioView::reals(const std::string& key) const {
   const KeySpec& s = spec(key);
   MUSCLE_EMG_VERIFY(s.kind == ValueKind::real_list, path(key) + " is not a list key");
   std::vector<double> out;
-  for (const auto& item : value_or_default(key, s)) out.push_back(*parse_quantity(item.Scalar(), s.dimension));
+  for (const auto& item : value_or_default(key, s))
+    out.push_back(*parse_quantity(item.Scalar(), s.dimension));
   return out;
 }
 
@@ -294,9 +299,7 @@ void Scenario::apply_override(const std::string& text, int index) {
   override_locations_[path] = where;
 }
 
-void Scenario::validate() const {
-  validate_map(root_, "", "");
-}
+void Scenario::validate() const { validate_map(root_, "", ""); }
 
 void Scenario::validate_map(const YAML::Node& map, const std::string& prefix,
                             const std::string& spec_prefix) const {
@@ -372,7 +375,9 @@ void Scenario::validate_value(const YAML::Node& node, const KeySpec& spec, const
   };
   switch (spec.kind) {
     case ValueKind::real:
-    case ValueKind::integer: check_number(node); break;
+    case ValueKind::integer:
+      check_number(node);
+      break;
     case ValueKind::real_list:
     case ValueKind::integer_list:
       if (!node.IsSequence()) throw InputError(loc, path, "value is " + kind_name(node), expected);
@@ -386,7 +391,8 @@ void Scenario::validate_value(const YAML::Node& node, const KeySpec& spec, const
       break;
     }
     case ValueKind::string:  // an empty value (`key:` or `--set key=`) is the empty string
-      if (!node.IsScalar() && !node.IsNull()) throw InputError(loc, path, "value is " + kind_name(node), expected);
+      if (!node.IsScalar() && !node.IsNull())
+        throw InputError(loc, path, "value is " + kind_name(node), expected);
       break;
     case ValueKind::choice:
       if (!node.IsScalar() ||
@@ -423,13 +429,25 @@ nlohmann::json Scenario::resolved() const {
         return p;
       }());
       switch (k.kind) {
-        case ValueKind::real: target[ptr] = view.real(rest); break;
-        case ValueKind::integer: target[ptr] = view.integer(rest); break;
-        case ValueKind::boolean: target[ptr] = view.boolean(rest); break;
+        case ValueKind::real:
+          target[ptr] = view.real(rest);
+          break;
+        case ValueKind::integer:
+          target[ptr] = view.integer(rest);
+          break;
+        case ValueKind::boolean:
+          target[ptr] = view.boolean(rest);
+          break;
         case ValueKind::string:
-        case ValueKind::choice: target[ptr] = view.string(rest); break;
-        case ValueKind::real_list: target[ptr] = view.reals(rest); break;
-        case ValueKind::integer_list: target[ptr] = view.integers(rest); break;
+        case ValueKind::choice:
+          target[ptr] = view.string(rest);
+          break;
+        case ValueKind::real_list:
+          target[ptr] = view.reals(rest);
+          break;
+        case ValueKind::integer_list:
+          target[ptr] = view.integers(rest);
+          break;
         case ValueKind::records: {
           nlohmann::json items = nlohmann::json::array();
           for (const auto& item : view.records(rest)) {

@@ -5,8 +5,8 @@
 namespace muscle_emg {
 
 namespace {
-std::string format_input_error(const SourceLocation& where, const std::string& key,
-                               const std::string& what, const std::string& expected) {
+std::string format_input_error(const SourceLocation& where, const std::string& key, const std::string& what,
+                               const std::string& expected) {
   std::ostringstream os;
   os << where.file;
   if (where.line > 0) os << ':' << where.line << ':' << where.column;
@@ -22,8 +22,7 @@ InputError::InputError(const SourceLocation& where, const std::string& key, cons
                        const std::string& expected)
     : std::runtime_error(format_input_error(where, key, what, expected)) {}
 
-void throw_verify_failure(const char* condition, const std::string& message, const char* file,
-                          int line) {
+void throw_verify_failure(const char* condition, const std::string& message, const char* file, int line) {
   std::ostringstream os;
   os << message << " [check '" << condition << "' failed at " << file << ':' << line << ']';
   throw RuntimeError(os.str());

@@ -11,8 +11,8 @@ void check_petsc(PetscErrorCode ierr, const char* call, const char* file, int li
   const char* text = nullptr;
   PetscErrorMessage(ierr, &text, nullptr);
   std::ostringstream os;
-  os << "PETSc error " << ierr << " (" << (text ? text : "unknown") << ") in " << call << " at "
-     << file << ':' << line;
+  os << "PETSc error " << ierr << " (" << (text ? text : "unknown") << ") in " << call << " at " << file
+     << ':' << line;
   throw RuntimeError(os.str());
 }
 

@@ -1,10 +1,10 @@
 #include "muscle_emg/util/units.hpp"
 
 #include <array>
-#include <span>
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
+#include <span>
 #include <utility>
 
 namespace muscle_emg {
@@ -23,31 +23,49 @@ constexpr UnitFactor time_units[] = {{"ms", 1.0}, {"s", 1e3}, {"us", 1e-3}, {"µ
 constexpr UnitFactor length_units[] = {{"cm", 1.0}, {"m", 1e2}, {"mm", 0.1}, {"um", 1e-4}, {"µm", 1e-4}};
 constexpr UnitFactor voltage_units[] = {{"mV", 1.0}, {"V", 1e3}, {"uV", 1e-3}, {"µV", 1e-3}};
 constexpr UnitFactor conductivity_units[] = {{"mS/cm", 1.0}, {"S/m", 10.0}, {"S/cm", 1e3}};
-constexpr UnitFactor conductance_density_units[] = {{"mS/cm^2", 1.0}, {"mS/cm2", 1.0}, {"S/cm^2", 1e3}, {"S/m^2", 0.1}};
-constexpr UnitFactor capacitance_units[] = {{"uF/cm^2", 1.0}, {"uF/cm2", 1.0}, {"µF/cm^2", 1.0}, {"F/m^2", 100.0}};
-constexpr UnitFactor current_density_units[] = {{"uA/cm^2", 1.0}, {"uA/cm2", 1.0}, {"µA/cm^2", 1.0}, {"mA/cm^2", 1e3}, {"A/m^2", 100.0}};
-constexpr UnitFactor surface_to_volume_units[] = {{"1/cm", 1.0}, {"cm^-1", 1.0}, {"1/m", 1e-2}, {"1/mm", 10.0}};
+constexpr UnitFactor conductance_density_units[] = {
+    {"mS/cm^2", 1.0}, {"mS/cm2", 1.0}, {"S/cm^2", 1e3}, {"S/m^2", 0.1}};
+constexpr UnitFactor capacitance_units[] = {
+    {"uF/cm^2", 1.0}, {"uF/cm2", 1.0}, {"µF/cm^2", 1.0}, {"F/m^2", 100.0}};
+constexpr UnitFactor current_density_units[] = {
+    {"uA/cm^2", 1.0}, {"uA/cm2", 1.0}, {"µA/cm^2", 1.0}, {"mA/cm^2", 1e3}, {"A/m^2", 100.0}};
+constexpr UnitFactor surface_to_volume_units[] = {
+    {"1/cm", 1.0}, {"cm^-1", 1.0}, {"1/m", 1e-2}, {"1/mm", 10.0}};
 constexpr UnitFactor frequency_units[] = {{"Hz", 1.0}, {"1/s", 1.0}, {"kHz", 1e3}};
 constexpr UnitFactor temperature_units[] = {{"degC", 1.0}, {"C", 1.0}, {"°C", 1.0}};
-constexpr UnitFactor resistivity_units[] = {{"Ohm*cm", 1.0}, {"Ohm cm", 1.0}, {"Ω·cm", 1.0}, {"Ohm*m", 100.0}};
+constexpr UnitFactor resistivity_units[] = {
+    {"Ohm*cm", 1.0}, {"Ohm cm", 1.0}, {"Ω·cm", 1.0}, {"Ohm*m", 100.0}};
 constexpr UnitFactor fraction_units[] = {{"", 1.0}, {"%", 0.01}};
 constexpr UnitFactor no_units[] = {{"", 1.0}};
 
 std::span<const UnitFactor> units_of(Dimension d) {
   switch (d) {
-    case Dimension::time: return time_units;
-    case Dimension::length: return length_units;
-    case Dimension::voltage: return voltage_units;
-    case Dimension::conductivity: return conductivity_units;
-    case Dimension::conductance_density: return conductance_density_units;
-    case Dimension::capacitance_density: return capacitance_units;
-    case Dimension::current_density: return current_density_units;
-    case Dimension::surface_to_volume: return surface_to_volume_units;
-    case Dimension::frequency: return frequency_units;
-    case Dimension::temperature: return temperature_units;
-    case Dimension::resistivity: return resistivity_units;
-    case Dimension::fraction: return fraction_units;
-    case Dimension::none: return no_units;
+    case Dimension::time:
+      return time_units;
+    case Dimension::length:
+      return length_units;
+    case Dimension::voltage:
+      return voltage_units;
+    case Dimension::conductivity:
+      return conductivity_units;
+    case Dimension::conductance_density:
+      return conductance_density_units;
+    case Dimension::capacitance_density:
+      return capacitance_units;
+    case Dimension::current_density:
+      return current_density_units;
+    case Dimension::surface_to_volume:
+      return surface_to_volume_units;
+    case Dimension::frequency:
+      return frequency_units;
+    case Dimension::temperature:
+      return temperature_units;
+    case Dimension::resistivity:
+      return resistivity_units;
+    case Dimension::fraction:
+      return fraction_units;
+    case Dimension::none:
+      return no_units;
   }
   return no_units;
 }

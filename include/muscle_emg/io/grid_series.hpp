@@ -37,8 +37,7 @@ class GridSeries {
   };
 
   /// Collective. Creates DIR/NAME.h5 and writes the mesh of `dm` (its coordinates).
-  GridSeries(const std::string& directory, const std::string& name, DM dm, Topology topology,
-             MPI_Comm comm);
+  GridSeries(const std::string& directory, const std::string& name, DM dm, Topology topology, MPI_Comm comm);
   ~GridSeries();
 
   /// Collective. A static field per element (e.g. tissue id), `values` holds this rank's owned

@@ -41,11 +41,11 @@ struct TissueLayer {
 
 struct MeshParameters {
   GeometryParameters geometry;
-  int fibers_x = 7, fibers_y = 7;  ///< fibers across the muscle
-  int fiber_elements = 48;         ///< 1D elements per fiber (Nz - 1)
-  int stride_across = 3;           ///< fibers per 3D element edge across (s)
-  int stride_along = 3;            ///< fiber elements per 3D element along (s_z)
-  std::vector<TissueLayer> layers;  ///< inside out
+  int fibers_x = 7, fibers_y = 7;    ///< fibers across the muscle
+  int fiber_elements = 48;           ///< 1D elements per fiber (Nz - 1)
+  int stride_across = 3;             ///< fibers per 3D element edge across (s)
+  int stride_along = 3;              ///< fiber elements per 3D element along (s_z)
+  std::vector<TissueLayer> layers;   ///< inside out
   Decomposition requested{0, 0, 0};  ///< 0 = choose automatically
   int ranks_per_node = 0;            ///< 0 = detect from the MPI shared-memory split
 
@@ -62,10 +62,10 @@ struct GridBox {
 
 /// Global sizes, computable without creating any PETSc object (for --dry-run --ranks N).
 struct MeshSizes {
-  PetscInt fibers_x, fibers_y, fiber_nodes;       ///< fiber grid: Fx, Fy, Nz
-  PetscInt elements_x, elements_y, elements_z;    ///< 3D muscle elements Ex, Ey, Ez
-  PetscInt layer_elements;                        ///< L, on each side in x and y
-  PetscInt volume_x, volume_y, volume_z;          ///< 3D nodes Vx, Vy, Vz
+  PetscInt fibers_x, fibers_y, fiber_nodes;     ///< fiber grid: Fx, Fy, Nz
+  PetscInt elements_x, elements_y, elements_z;  ///< 3D muscle elements Ex, Ey, Ez
+  PetscInt layer_elements;                      ///< L, on each side in x and y
+  PetscInt volume_x, volume_y, volume_z;        ///< 3D nodes Vx, Vy, Vz
   PetscInt fiber_grid_nodes() const { return fibers_x * fibers_y * fiber_nodes; }
   PetscInt volume_nodes() const { return volume_x * volume_y * volume_z; }
   static MeshSizes of(const MeshParameters& p);

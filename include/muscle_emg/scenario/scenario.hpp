@@ -45,7 +45,9 @@ class ScenarioView {
  private:
   friend class Scenario;
   ScenarioView(const Scenario* owner, YAML::Node node, std::string prefix, std::string spec_prefix)
-      : owner_(owner), node_(std::move(node)), prefix_(std::move(prefix)),
+      : owner_(owner),
+        node_(std::move(node)),
+        prefix_(std::move(prefix)),
         spec_prefix_(std::move(spec_prefix)) {}
   const KeySpec& spec(const std::string& key) const;
   YAML::Node lookup(const std::string& key) const;  // null node when absent
@@ -65,8 +67,7 @@ class Scenario : public ScenarioView {
                             const ParameterRegistry& registry);
   /// The same from text in memory (`name` stands for the file name in messages).
   static Scenario from_text(const std::string& text, const std::string& name,
-                            const std::vector<std::string>& overrides,
-                            const ParameterRegistry& registry);
+                            const std::vector<std::string>& overrides, const ParameterRegistry& registry);
 
   Scenario(const Scenario& other);
   Scenario& operator=(const Scenario&) = delete;
@@ -82,8 +83,7 @@ class Scenario : public ScenarioView {
   Scenario(std::string file, YAML::Node root, const ParameterRegistry& registry);
   void apply_override(const std::string& text, int index);
   void validate() const;
-  void validate_map(const YAML::Node& map, const std::string& prefix,
-                    const std::string& spec_prefix) const;
+  void validate_map(const YAML::Node& map, const std::string& prefix, const std::string& spec_prefix) const;
   void validate_value(const YAML::Node& node, const KeySpec& spec, const std::string& path) const;
   SourceLocation location_of(const YAML::Node& node, const std::string& path) const;
 

@@ -31,14 +31,14 @@ class RuntimeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-[[noreturn]] void throw_verify_failure(const char* condition, const std::string& message,
-                                       const char* file, int line);
+[[noreturn]] void throw_verify_failure(const char* condition, const std::string& message, const char* file,
+                                       int line);
 
 }  // namespace muscle_emg
 
 /// Always-on check: throws muscle_emg::RuntimeError with the condition, file and line.
-#define MUSCLE_EMG_VERIFY(cond, msg)                                                  \
-  do {                                                                                \
+#define MUSCLE_EMG_VERIFY(cond, msg)                                                   \
+  do {                                                                                 \
     if (!(cond)) ::muscle_emg::throw_verify_failure(#cond, (msg), __FILE__, __LINE__); \
   } while (0)
 

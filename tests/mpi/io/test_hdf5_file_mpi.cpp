@@ -27,7 +27,8 @@ TEST_CASE("empty and replicated datasets are written collectively", "[io][mpi]")
   int rank = 0, size = 1;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
-  const std::string path = std::string(MUSCLE_EMG_BINARY_DIR) + "/test_hdf5_file_np" + std::to_string(size) + ".h5";
+  const std::string path =
+      std::string(MUSCLE_EMG_BINARY_DIR) + "/test_hdf5_file_np" + std::to_string(size) + ".h5";
   {
     Hdf5File file(path, Hdf5File::Mode::create, PETSC_COMM_WORLD);
     file.write_replicated("/empty/time", std::vector<double>{}, {0});

@@ -126,7 +126,8 @@ TEST_CASE("spindle coordinates follow the analytic shape", "[mesh][mpi]") {
         const double r = std::hypot(x, y);
         ok = ok && std::abs(z - 4.0 * k / 24.0) < 1e-12 && r <= radius(z) * (1 + 1e-12);
         // Fibers on the muscle's boundary square lie on the circle of radius R(z).
-        if (i == 0 || j == 0 || i == p.fibers_x - 1 || j == p.fibers_y - 1) ok = ok && std::abs(r - radius(z)) < 1e-12;
+        if (i == 0 || j == 0 || i == p.fibers_x - 1 || j == p.fibers_y - 1)
+          ok = ok && std::abs(r - radius(z)) < 1e-12;
         if (2 * i == p.fibers_x - 1 && 2 * j == p.fibers_y - 1) ok = ok && r < 1e-12;
       }
   CHECK(all(ok));

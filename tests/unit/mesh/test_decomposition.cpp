@@ -12,8 +12,8 @@ TEST_CASE("the decomposition rule reproduces the paper's weak-scaling table", "[
     int ranks, px, py, pz;
   };
   // ranks, then x * y * z as published; the 3D grids are large enough not to limit any split.
-  const Row table[] = {{4, 2, 2, 1},     {18, 3, 3, 2},      {64, 4, 4, 4},       {150, 5, 5, 6},
-                       {448, 7, 8, 8},   {1200, 10, 10, 12}, {3468, 17, 17, 12},  {7776, 18, 18, 24},
+  const Row table[] = {{4, 2, 2, 1},        {18, 3, 3, 2},      {64, 4, 4, 4},      {150, 5, 5, 6},
+                       {448, 7, 8, 8},      {1200, 10, 10, 12}, {3468, 17, 17, 12}, {7776, 18, 18, 24},
                        {17496, 27, 27, 24}, {27744, 34, 34, 24}};
   for (const Row& row : table) {
     const Decomposition d = Decomposition::choose(row.ranks, 24, 1000, 1000, 1000);
@@ -65,7 +65,8 @@ TEST_CASE("the boxes of all ranks tile both grids, aligned", "[mesh]") {
         }
     CHECK(fiber_total == m.fiber_grid_nodes());
     // Fibers are balanced: per axis, part sizes differ by at most one fiber (node).
-    for (int ix = 0; ix < d.px; ++ix) CHECK(std::abs(MuscleMesh::boxes(p, d, ix, 0, 0)[0].nx - 13 / d.px) <= 1);
+    for (int ix = 0; ix < d.px; ++ix)
+      CHECK(std::abs(MuscleMesh::boxes(p, d, ix, 0, 0)[0].nx - 13 / d.px) <= 1);
     CHECK(volume_total == m.volume_nodes());
   }
 }

@@ -48,8 +48,12 @@ TEST_CASE("values, defaults and units", "[scenario]") {
   CHECK(s.integer("fibers.count_x") == 10);
   CHECK(s.boolean("output.fibers"));
   CHECK(s.string("geometry.shape") == "cuboid");
-  CHECK(Scenario::from_text("geometry: {length: 1}\noutput: {directory: }\n", "s.yaml", {}, r).string("output.directory").empty());
-  CHECK(Scenario::from_text("geometry: {length: 1}\n", "s.yaml", {"output.directory="}, r).string("output.directory").empty());
+  CHECK(Scenario::from_text("geometry: {length: 1}\noutput: {directory: }\n", "s.yaml", {}, r)
+            .string("output.directory")
+            .empty());
+  CHECK(Scenario::from_text("geometry: {length: 1}\n", "s.yaml", {"output.directory="}, r)
+            .string("output.directory")
+            .empty());
   CHECK_FALSE(s.given("geometry.shape"));
   CHECK_THAT(s.reals("probe.positions"), Catch::Matchers::Approx(std::vector<double>{0.1, 2.0}));
   const auto stimuli = s.records("fiber.stimuli");
@@ -65,13 +69,14 @@ TEST_CASE("values, defaults and units", "[scenario]") {
 TEST_CASE("every kind of bad input names file, line, column and key", "[scenario]") {
   const std::string ok = "geometry:\n  length: 2 cm\n";
   SECTION("YAML syntax error, with its line") {
-    CHECK_THAT(error_of("geometry:\n  length: [1, 2\n"), Contains("s.yaml:3:") && Contains("YAML syntax error"));
+    CHECK_THAT(error_of("geometry:\n  length: [1, 2\n"),
+               Contains("s.yaml:3:") && Contains("YAML syntax error"));
   }
   SECTION("wrong type") {
     CHECK(error_of(ok + "fibers:\n  count_x: seven\n") ==
           "s.yaml:4:12: fibers.count_x: 'seven' is not an integer (expected integer)");
-    CHECK_THAT(error_of(ok + "output:\n  fibers: maybe\n"), Contains("s.yaml:4:11: output.fibers") &&
-                                                            Contains("expected true or false"));
+    CHECK_THAT(error_of(ok + "output:\n  fibers: maybe\n"),
+               Contains("s.yaml:4:11: output.fibers") && Contains("expected true or false"));
     CHECK_THAT(error_of(ok + "fibers: 3\n"), Contains("s.yaml:3:9: fibers: section is '3'"));
   }
   SECTION("out of range") {
@@ -90,7 +95,8 @@ TEST_CASE("every kind of bad input names file, line, column and key", "[scenario
     CHECK_THAT(error_of(ok + "nonsense: 1\n"), Contains("s.yaml:3:1: nonsense: unknown key"));
   }
   SECTION("unknown --set key") {
-    CHECK(error_of(ok, {"cell.temprature=7"}) == "--set:1:1: cell.temprature: unknown key (expected 'cell.temperature'?)");
+    CHECK(error_of(ok, {"cell.temprature=7"}) ==
+          "--set:1:1: cell.temprature: unknown key (expected 'cell.temperature'?)");
   }
   SECTION("bad --set value is located on the command line") {
     CHECK_THAT(error_of(ok, {"time.dt=1 ms", "fibers.count_x=2.5"}),
@@ -106,10 +112,12 @@ TEST_CASE("every kind of bad input names file, line, column and key", "[scenario
                Contains("fiber.stimuli[0].time: required key is missing"));
   }
   SECTION("duplicate key") {
-    CHECK_THAT(error_of(ok + "time:\n  dt: 1 us\n  dt: 2 us\n"), Contains("s.yaml:5:3: time.dt: key given twice"));
+    CHECK_THAT(error_of(ok + "time:\n  dt: 1 us\n  dt: 2 us\n"),
+               Contains("s.yaml:5:3: time.dt: key given twice"));
   }
   SECTION("choice") {
-    CHECK_THAT(error_of("geometry:\n  length: 2 cm\n  shape: sphere\n"), Contains("expected one of: cuboid, spindle"));
+    CHECK_THAT(error_of("geometry:\n  length: 2 cm\n  shape: sphere\n"),
+               Contains("expected one of: cuboid, spindle"));
   }
 }
 
@@ -120,7 +128,8 @@ TEST_CASE("cross-key checks report the key's location", "[scenario]") {
     s.fail("time.dt", "not a divisor of the splitting step", "a divisor of 3 us");
     FAIL("fail() must throw");
   } catch (const InputError& e) {
-    CHECK(std::string(e.what()) == "s.yaml:4:7: time.dt: not a divisor of the splitting step (expected a divisor of 3 us)");
+    CHECK(std::string(e.what()) ==
+          "s.yaml:4:7: time.dt: not a divisor of the splitting step (expected a divisor of 3 us)");
   }
 }
 
