@@ -12,6 +12,7 @@ endif()
 option(MUSCLE_EMG_NATIVE "Tune the hot kernels for this machine (-march=native)" ON)
 option(MUSCLE_EMG_TESTS "Build the tests" ON)
 option(MUSCLE_EMG_BENCH "Build the benchmarks" ON)
+option(MUSCLE_EMG_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test --sanitize)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -66,6 +67,13 @@ if(_missing)
   message(FATAL_ERROR "muscle-emg: missing dependencies:\n  ${_list}\nRun ./scripts/setup to install them.")
 endif()
 
+# ---- sanitizers: every target (library, tests, tools) instrumented alike ----
+if(MUSCLE_EMG_SANITIZE)
+  # -fno-sanitize-recover: a UBSan finding fails the test instead of only printing.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # ---- the library: one source list per layer (src/<layer>/CMakeLists.txt) ----
 add_library(muscle_emg_core STATIC)
 target_include_directories(muscle_emg_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
@@ -83,9 +91,27 @@ if(MUSCLE_EMG_NATIVE)
   list(APPEND MUSCLE_EMG_KERNEL_FLAGS -march=native)
 endif()
 
+# muscle_emg_source_flags(FILE FLAGS...): compile options of one source of muscle_emg_core.
+# Source properties are per directory: TARGET_DIRECTORY puts them where muscle_emg_core lives
+# (without it they are silently dropped). Files given the kernel flags are listed in
+# kernel_sources.txt, which tests/system/build checks against compile_commands.json.
+function(muscle_emg_source_flags file)
+  get_filename_component(_path ${file} ABSOLUTE)
+  set_source_files_properties(${_path} TARGET_DIRECTORY muscle_emg_core PROPERTIES COMPILE_OPTIONS "${ARGN}")
+  list(JOIN ARGN " " _flags)
+  set_property(GLOBAL APPEND PROPERTY MUSCLE_EMG_FLAGGED_SOURCES "${_path}|${_flags}")
+endfunction()
+function(muscle_emg_kernel_source file)
+  muscle_emg_source_flags(${file} ${MUSCLE_EMG_KERNEL_FLAGS})
+endfunction()
+
 foreach(layer util scenario mesh cell fiber volume motor io app)
   add_subdirectory(src/${layer})
 endforeach()
+
+get_property(_flagged GLOBAL PROPERTY MUSCLE_EMG_FLAGGED_SOURCES)
+list(JOIN _flagged "\n" _flagged_text)
+file(WRITE ${CMAKE_BINARY_DIR}/flagged_sources.txt "${_flagged_text}\n")
 
 add_executable(muscle-emg src/main.cpp)
 target_link_libraries(muscle-emg PRIVATE muscle_emg_core)

@@ -15,7 +15,7 @@ function(muscle_emg_unit_test name)
   target_link_libraries(${name} PRIVATE muscle_emg_test_main)
   target_compile_definitions(${name} PRIVATE
     MUSCLE_EMG_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MUSCLE_EMG_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS unit)
 endfunction()
 
 # muscle_emg_mpi_test(NAME SOURCES...): one ctest per rank count (1 and 2 ranks, and any

@@ -6,4 +6,5 @@ target_sources(muscle_emg_core PRIVATE
   extracellular_potential.cpp
   fiber_to_volume.cpp
   electrodes.cpp)
-set_source_files_properties(hexahedral_elements.cpp PROPERTIES COMPILE_OPTIONS "${MUSCLE_EMG_KERNEL_FLAGS}")
+# The element kernels are hot: vector flags.
+muscle_emg_kernel_source(hexahedral_elements.cpp)
