@@ -58,8 +58,9 @@ Fiber make(PetscInt fx, PetscInt nz, double hh, const SplittingParameters& s, do
   StimulusSpec spec;
   spec.times = {0.0};
   spec.position = position;
-  spec.nodes = std::max<PetscInt>(3, static_cast<PetscInt>(std::lround(0.1 / hh)) | 1);
-  spec.protocol = {StimulusProtocol::Kind::current, 200.0, 0.25};
+  // An odd number of whole elements, about 1 mm (11 nodes at 100 um), at least 3.
+  const auto nodes = std::max<PetscInt>(3, static_cast<PetscInt>(std::lround(0.1 / hh)) | 1);
+  spec.protocol = {StimulusProtocol::Kind::current, 200.0, 0.25, static_cast<double>(nodes) * hh};
   stimuli.stimuli.push_back(spec);
   MonodomainParameters d;
   d.solver = solver;

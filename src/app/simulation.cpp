@@ -125,8 +125,9 @@ void Simulation::run() {
   std::unique_ptr<OperatorSplitting> fibers;
   {
     auto scope = timer.scope("init");
-    stimulation = std::make_unique<Stimulation>(mesh->fiber_box());
-    stimulation->schedule(fiber_parameters_.stimuli, mesh->sizes().fiber_nodes);
+    stimulation = std::make_unique<Stimulation>(mesh->fiber_box(), mesh->sizes().fiber_nodes,
+                                                FiberColumns::of(*mesh).element_length);
+    stimulation->schedule(fiber_parameters_.stimuli);
     fibers = std::make_unique<OperatorSplitting>(mesh->fiber_dm(), fiber_parameters_.cell,
                                                  fiber_parameters_.diffusion, fiber_parameters_.splitting,
                                                  *stimulation, &timer);

@@ -2,5 +2,7 @@
 target_sources(muscle_emg_core PRIVATE
   monodomain_1d.cpp
   operator_splitting.cpp
-  stimulation.cpp)
-set_source_files_properties(monodomain_1d.cpp TARGET_DIRECTORY muscle_emg_core PROPERTIES COMPILE_OPTIONS "${MUSCLE_EMG_KERNEL_FLAGS}")
+  stimulation.cpp
+  fiber_excitability.cpp)
+# The batched tridiagonal sweeps are hot: vector flags.
+muscle_emg_kernel_source(monodomain_1d.cpp)

@@ -9,9 +9,10 @@
 namespace muscle_emg {
 
 void MonodomainParameters::declare(ParameterRegistry& r) {
-  r.real("fiber.conductivity", Dimension::conductivity, 3.828, Range::positive(),
-         "Effective conductivity sigma_eff along the fibers (sigma_i sigma_e / (sigma_i + sigma_e) of 8.93 "
-         "and 6.7).");
+  r.real("fiber.conductivity", Dimension::conductivity, 3.828, Range::between(1e-6, 1e6),
+         "Effective conductivity sigma_eff along the fibers. Not given: derived from volume.sigma_i and "
+         "volume.sigma_e along the fibers, sigma_i sigma_e / (sigma_i + sigma_e) (3.828 for 8.93 and 6.7); "
+         "given: used as is.");
   r.real("fiber.surface_to_volume", Dimension::surface_to_volume, 500.0, Range::positive(),
          "Membrane surface to volume ratio Am of the fibers.");
   r.real("fiber.theta", Dimension::none, 0.5, Range::between(0.5, 1.0),
@@ -27,9 +28,25 @@ void MonodomainParameters::declare(ParameterRegistry& r) {
       "petsc_cg: PETSc options for the 1D KSP, given without the prefix fiber_ (e.g. \"-ksp_monitor\").");
 }
 
+double harmonic_conductivity(double sigma_i, double sigma_e) {
+  return sigma_i * sigma_e / (sigma_i + sigma_e);
+}
+
 MonodomainParameters MonodomainParameters::from(const ScenarioView& s) {
   MonodomainParameters p;
   p.conductivity = s.real("fiber.conductivity");
+  if (!s.given("fiber.conductivity")) {
+    // The monodomain limit of the bidomain along the fibers: intra- and extracellular in series.
+    const std::vector<double> si = s.reals("volume.sigma_i"), se = s.reals("volume.sigma_e");
+    if (!si.empty() && !se.empty()) {
+      if (!(si[0] > 0.0)) {
+        s.fail("volume.sigma_i",
+               "no intracellular conductivity along the fibers: the fibers could not conduct",
+               "sigma_i along > 0, or fiber.conductivity given explicitly");
+      }
+      p.conductivity = harmonic_conductivity(si[0], se[0]);
+    }
+  }
   p.surface_to_volume = s.real("fiber.surface_to_volume");
   p.theta = s.real("fiber.theta");
   p.mass = s.string("fiber.mass") == "consistent" ? Mass::consistent : Mass::lumped;

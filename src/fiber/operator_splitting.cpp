@@ -19,6 +19,8 @@ std::string micro(double ms) { return fmt::format("{:g} us", ms * 1000.0); }
 
 }  // namespace
 
+double firing_threshold(const HodgkinHuxleyParameters& cell) { return cell.resting_potential + 50.0; }
+
 long integer_ratio(double span, double step) {
   const double r = span / step;
   const double n = std::round(r);
@@ -93,6 +95,8 @@ OperatorSplitting::OperatorSplitting(DM fiber_dm, const HodgkinHuxleyParameters&
   }
   MUSCLE_EMG_PETSC(VecGetLocalSize(states_[0], &nodes_));
   stimulus_current_.assign(static_cast<std::size_t>(nodes_), 0.0);
+  firing_threshold_ = firing_threshold(cell);
+  fired_.assign(static_cast<std::size_t>(diffusion_.local_fibers()), 0);
 }
 
 double OperatorSplitting::bytes_per_node() const {
@@ -110,8 +114,9 @@ void OperatorSplitting::step() {
     diffuse(t);
   }
   ++steps_;
-  detect_blowup_locally();
-  if (steps_ % splitting_.blowup_check_steps == 0) check_blowup();
+  const bool check = steps_ % splitting_.blowup_check_steps == 0;
+  detect_blowup_locally(check);
+  if (check) check_blowup();
 }
 
 void OperatorSplitting::advance_to(double t) {
@@ -156,12 +161,25 @@ void OperatorSplitting::diffuse(double t0) {
   MUSCLE_EMG_PETSC(VecRestoreArray(states_[0], &vm));
 }
 
-void OperatorSplitting::detect_blowup_locally() {
+void OperatorSplitting::detect_blowup_locally(bool note_firing) {
   if (blowup_node_ >= 0) return;
   VecReadView vm(states_[0]);
   const double* v = vm.data();
   bool bad = false;
   for (PetscInt k = 0; k < nodes_; ++k) bad |= !(std::abs(v[k]) <= blowup_limit);
+  if (note_firing && nodes_ > 0) {
+    // Node k belongs to column k % fibers (a z-slice of the local fibers is contiguous).
+    const auto fibers = static_cast<PetscInt>(fired_.size());
+    bool any = false;
+    for (PetscInt k0 = 0; k0 < nodes_; k0 += fibers) {
+      for (PetscInt f = 0; f < fibers; ++f) {
+        const bool above = v[k0 + f] > firing_threshold_;
+        fired_[static_cast<std::size_t>(f)] |= static_cast<unsigned char>(above);
+        any |= above;
+      }
+    }
+    if (any && !std::isfinite(first_firing_)) first_firing_ = time();
+  }
   if (!bad) return;
   for (PetscInt k = 0; k < nodes_; ++k)
     if (!(std::abs(v[k]) <= blowup_limit)) {
@@ -170,6 +188,34 @@ void OperatorSplitting::detect_blowup_locally() {
       blowup_time_ = time();
       return;
     }
+}
+
+FiringSummary OperatorSplitting::firing() const {
+  MPI_Comm comm = PETSC_COMM_WORLD;
+  MUSCLE_EMG_PETSC(PetscObjectGetComm(reinterpret_cast<PetscObject>(dm_), &comm));
+  PetscInt xs, ys, zs, nx, ny, nz, fx, fy;
+  MUSCLE_EMG_PETSC(DMDAGetCorners(dm_, &xs, &ys, &zs, &nx, &ny, &nz));
+  MUSCLE_EMG_PETSC(DMDAGetInfo(dm_, nullptr, &fx, &fy, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
+                               nullptr, nullptr, nullptr, nullptr));
+  // The ranks that share these fiber columns (the pz parts of a fiber) combine their flags;
+  // the part with zs = 0 counts them.
+  MPI_Comm column = MPI_COMM_NULL;
+  const int colour = nx * ny > 0 && nz > 0 ? static_cast<int>(xs + fx * ys) : MPI_UNDEFINED;
+  MPI_Comm_split(comm, colour, static_cast<int>(zs), &column);
+  long local = 0;
+  if (column != MPI_COMM_NULL) {
+    std::vector<unsigned char> combined(fired_.size(), 0);
+    MPI_Allreduce(fired_.data(), combined.data(), static_cast<int>(fired_.size()), MPI_UNSIGNED_CHAR, MPI_MAX,
+                  column);
+    MPI_Comm_free(&column);
+    if (zs == 0)
+      for (unsigned char f : combined) local += f != 0;
+  }
+  FiringSummary summary;
+  summary.fibers = static_cast<long>(fx) * static_cast<long>(fy);
+  MPI_Allreduce(&local, &summary.fired, 1, MPI_LONG, MPI_SUM, comm);
+  MPI_Allreduce(&first_firing_, &summary.first_time, 1, MPI_DOUBLE, MPI_MIN, comm);
+  return summary;
 }
 
 void OperatorSplitting::check_blowup() {

@@ -35,18 +35,7 @@ void MotorUnitParameters::declare(ParameterRegistry& r) {
       "motor_units.firings.table_repeat", true,
       "Wrap the table's rows modulo their count, as opendihu does; false: no firings after the last row.");
   InnervationParameters::declare(r);
-  r.choice("motor_units.stimulus.kind", {"current", "clamp"}, "current",
-           "What a firing does at each of its fibers' junction nodes: a current pulse of `amplitude`, or Vm "
-           "clamped at `value`.");
-  r.real("motor_units.stimulus.amplitude", Dimension::current_density, 400.0, Range::any(),
-         "Current pulse density at the junction node (positive depolarizes).");
-  r.real("motor_units.stimulus.value", Dimension::voltage, 20.0, Range::between(-200, 200),
-         "Clamp potential at the junction node (opendihu: 20 mV).");
-  r.integer("motor_units.stimulus.nodes", 5, Range::between(1, 1000),
-            "Consecutive fiber nodes stimulated, centred at the junction node (opendihu: 3; the defaults "
-            "excite fibers of 100-170 um elements).");
-  r.real("motor_units.stimulus.duration", Dimension::time, 0.25, Range::positive(),
-         "Duration of the pulse or clamp (a clamp without it lasts 0.01 ms, as in opendihu).");
+  StimulusProtocol::declare(r, "motor_units.stimulus.", "at each junction of the firing MU's fibers");
 }
 
 MotorUnitParameters MotorUnitParameters::from(const ScenarioView& s) {
@@ -79,13 +68,7 @@ MotorUnitParameters MotorUnitParameters::from(const ScenarioView& s) {
         "a list of {time, level} points, e.g. a ramp [{time: 0 ms, level: 0 %}, {time: 1 s, level: 50 %}]");
   }
   p.innervation = InnervationParameters::from(s);
-  p.stimulus.clamp = s.string("motor_units.stimulus.kind") == "clamp";
-  p.stimulus.amplitude = s.real("motor_units.stimulus.amplitude");
-  p.stimulus.value = s.real("motor_units.stimulus.value");
-  p.stimulus.nodes = static_cast<int>(s.integer("motor_units.stimulus.nodes"));
-  p.stimulus.duration = p.stimulus.clamp && !s.given("motor_units.stimulus.duration")
-                            ? 0.01
-                            : s.real("motor_units.stimulus.duration");
+  p.stimulus = StimulusProtocol::from(s, "motor_units.stimulus.");
   return p;
 }
 
@@ -131,9 +114,10 @@ MotorUnits::MotorUnits(const MotorUnitParameters& parameters, const FiberColumns
 }
 
 std::array<PetscInt, 2> MotorUnits::stimulated_nodes(PetscInt k) const {
-  const PetscInt n = std::min<PetscInt>(parameters_.stimulus.nodes, columns().fiber_nodes);
-  const PetscInt first = std::clamp<PetscInt>(k - (n - 1) / 2, 0, columns().fiber_nodes - n);
-  return {first, first + n - 1};
+  const double h = columns().element_length;
+  const StimulusFootprint f = StimulusFootprint::of(static_cast<double>(k) * h, parameters_.stimulus.length,
+                                                    h, columns().fiber_nodes);
+  return {f.first, f.last()};
 }
 
 std::vector<StimulationEvent> MotorUnits::events_between(double t0, double t1) const {

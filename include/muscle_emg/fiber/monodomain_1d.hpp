@@ -44,10 +44,14 @@ namespace muscle_emg {
 class ParameterRegistry;
 class ScenarioView;
 
+/// sigma_i sigma_e / (sigma_i + sigma_e) [mS/cm]: the monodomain conductivity of the bidomain's
+/// intra- and extracellular conductivities along the fibers (in series).
+double harmonic_conductivity(double sigma_i, double sigma_e);
+
 struct MonodomainParameters {
   enum class Mass { lumped, consistent };
   enum class Solver { thomas, petsc_cg };
-  double conductivity = 3.828;       ///< sigma_eff along the fiber [mS/cm]
+  double conductivity = 3.828;       ///< sigma_eff along the fiber [mS/cm] (harmonic of 8.93, 6.7)
   double surface_to_volume = 500.0;  ///< Am [1/cm]
   double theta = 0.5;                ///< 0.5 Crank-Nicolson, 1 implicit Euler
   Mass mass = Mass::lumped;
@@ -56,6 +60,8 @@ struct MonodomainParameters {
   std::string petsc_options;  ///< petsc_cg: extra options, inserted under the prefix fiber_
 
   static void declare(ParameterRegistry& registry);
+  /// `fiber.conductivity` when given, else derived from volume.sigma_i/sigma_e along the fibers
+  /// (harmonic_conductivity); a located InputError when sigma_i along is 0 then.
   static MonodomainParameters from(const ScenarioView& scenario);
 };
 

@@ -17,6 +17,11 @@
 /// remembers the first; every `blowup_check_steps` steps (and at the end of advance_to) the
 /// ranks agree, and all throw the same RuntimeError naming the time, fiber (i, j), node and a hint.
 ///
+/// Firing record: every `blowup_check_steps` steps (30 us by default, far shorter than an action
+/// potential above threshold, 0.4-1.5 ms) each rank notes which of its fiber columns have a node
+/// above firing_threshold() (E_R + 50 mV), in the same pass as the blow-up check; `firing()`
+/// combines the ranks at the end (for the warning that nothing fired).
+///
 /// States are four global Vecs of the fiber DM (struct of arrays): Vm [mV], m, h, n [1].
 
 #include <petscdm.h>
@@ -25,6 +30,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
 #include "muscle_emg/fiber/monodomain_1d.hpp"
@@ -58,6 +64,17 @@ struct SplittingParameters {
 /// 1e-9), else -1.
 long integer_ratio(double span, double step);
 
+/// The potential whose upward crossing counts as firing: E_R + 50 mV [mV] (the conduction
+/// velocity's crossing, docs/fiber.md).
+double firing_threshold(const HodgkinHuxleyParameters& cell);
+
+/// Which fibers have fired so far (an upward crossing of E_R + 50 mV anywhere on the fiber).
+struct FiringSummary {
+  long fibers = 0;        ///< fibers of the grid
+  long fired = 0;         ///< fibers that crossed the threshold at least once
+  double first_time = 0;  ///< [ms] earliest noted crossing (+inf when none), to blowup_check_steps
+};
+
 class OperatorSplitting {
  public:
   /// Collective. `fiber_dm` (see Monodomain1D) and `stimulation` must outlive this object. All
@@ -74,6 +91,11 @@ class OperatorSplitting {
   void advance_to(double t);
   /// Collective. Throws RuntimeError when any rank has seen a blow-up.
   void check_blowup();
+  /// Collective. The fibers that fired so far, over all ranks (each fiber counted once, also
+  /// when it is split along z).
+  FiringSummary firing() const;
+  /// Not collective. Local fiber columns (i fastest) that fired so far on this rank's nodes.
+  const std::vector<unsigned char>& fired_columns() const { return fired_; }
 
   double time() const { return static_cast<double>(steps_) * splitting_.dt_splitting; }  ///< [ms]
   long steps() const { return steps_; }
@@ -89,7 +111,7 @@ class OperatorSplitting {
  private:
   void react(double t0, long substeps);
   void diffuse(double t0);
-  void detect_blowup_locally();
+  void detect_blowup_locally(bool note_firing = false);
   [[noreturn]] void throw_blowup(int owner);
 
   DM dm_;
@@ -107,6 +129,10 @@ class OperatorSplitting {
   double blowup_time_ = std::numeric_limits<double>::infinity();
   PetscInt blowup_node_ = -1;
   double blowup_value_ = 0.0;
+  // Firing record: per local fiber column, and the first time noted on this rank.
+  double firing_threshold_ = 0.0;
+  std::vector<unsigned char> fired_;
+  double first_firing_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace muscle_emg

@@ -14,6 +14,7 @@ struct FiberColumns {
   PetscInt fibers_x = 0, fibers_y = 0;  ///< Fx, Fy: fibers across the muscle
   PetscInt fiber_nodes = 0;             ///< Nz: nodes per fiber
   GridBox box;                          ///< owned fiber nodes (global indices)
+  double element_length = 0.01;         ///< h: node spacing along z [cm] (of() sets the mesh's)
 
   /// The columns of `mesh`'s owned fiber box (not collective).
   static FiberColumns of(const MuscleMesh& mesh);
@@ -37,7 +38,8 @@ struct FiberColumns {
 
 inline FiberColumns FiberColumns::of(const MuscleMesh& mesh) {
   const MeshSizes& s = mesh.sizes();
-  return {s.fibers_x, s.fibers_y, s.fiber_nodes, mesh.fiber_box()};
+  return {s.fibers_x, s.fibers_y, s.fiber_nodes, mesh.fiber_box(),
+          mesh.parameters().geometry.length / static_cast<double>(s.fiber_nodes - 1)};
 }
 
 }  // namespace muscle_emg

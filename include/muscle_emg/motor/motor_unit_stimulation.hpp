@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The motor units drive the fibers: every firing of MU m schedules the MU stimulus protocol
-/// (`motor_units.stimulus`: a current pulse or a voltage clamp) at the nodes around the junction
+/// (`motor_units.stimulus`, the fiber layer's StimulusProtocol) over its length around the junction
 /// of each fiber of m, through the fiber layer's Stimulation (which owns the pulses and clamps).
 /// Events are handed over ahead of the simulation time in windows, so that a long run never
 /// holds all its stimulations at once.
@@ -10,9 +10,6 @@
 #include "muscle_emg/motor/motor_units.hpp"
 
 namespace muscle_emg {
-
-/// The fiber layer's protocol for a MU firing.
-StimulusProtocol stimulus_protocol(const MotorStimulus& stimulus);
 
 class MotorUnitStimulation {
  public:

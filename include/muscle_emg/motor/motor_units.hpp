@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "muscle_emg/fiber/stimulation.hpp"
 #include "muscle_emg/motor/firing_table_import.hpp"
 #include "muscle_emg/motor/fuglevand_recruitment.hpp"
 #include "muscle_emg/motor/innervation_zone.hpp"
@@ -24,16 +25,6 @@
 namespace muscle_emg {
 
 enum class FiringSource { recruitment, csv, table };
-
-/// What one firing does to each of its fibers at the junction node (the fiber layer's
-/// protocols: a current pulse or a voltage clamp).
-struct MotorStimulus {
-  bool clamp = false;        ///< false: current pulse of `amplitude`; true: Vm held at `value`
-  double amplitude = 400.0;  ///< [uA/cm^2] current density (positive depolarizes)
-  double value = 20.0;       ///< [mV] clamp potential (opendihu: 20 mV)
-  double duration = 0.25;    ///< [ms] (a clamp given no duration lasts 0.01 ms, as in opendihu)
-  int nodes = 5;             ///< consecutive fiber nodes centred at the junction
-};
 
 struct MotorUnitParameters {
   bool enabled = false;
@@ -46,7 +37,7 @@ struct MotorUnitParameters {
   double table_start = 0.0;      ///< [ms] rows before this time are skipped
   bool table_repeat = true;      ///< rows wrap modulo their count (opendihu)
   InnervationParameters innervation;
-  MotorStimulus stimulus;
+  StimulusProtocol stimulus;  ///< what one firing does at each of its fibers' junction (fiber layer)
 
   static void declare(ParameterRegistry& registry);
   static MotorUnitParameters from(const ScenarioView& scenario);
@@ -78,13 +69,13 @@ class MotorUnits {
   }
   /// Junction nodes of the local columns, i fastest.
   const std::vector<PetscInt>& local_junction_nodes() const { return junction_; }
-  /// The fiber nodes {first, last} a firing stimulates around junction node k: `stimulus.nodes`
-  /// consecutive nodes centred at k, shifted to stay on the fiber.
+  /// The fiber nodes {first, last} a firing stimulates around junction node k: the footprint of
+  /// `stimulus.length` centred at k, shifted to stay on the fiber (StimulusFootprint).
   std::array<PetscInt, 2> stimulated_nodes(PetscInt k) const;
 
   /// The stimulations in [t0, t1) of the local fibers of which this rank owns a stimulated node
-  /// (with stimulus.nodes = 1: the junction node, so each event is on exactly one rank), sorted
-  /// by time, then MU, then j, then i. Not collective.
+  /// (with a stimulus.length below one element: the junction node, so each event is on exactly one rank),
+  /// sorted by time, then MU, then j, then i. Not collective.
   std::vector<StimulationEvent> events_between(double t0, double t1) const;
 
  private:

@@ -91,8 +91,7 @@ TEST_CASE("fiber split along z: a propagating action potential agrees with one r
   StimulusSpec spec;
   spec.times = {0.0};
   spec.position = 0.25;
-  spec.nodes = 3;
-  spec.protocol = {StimulusProtocol::Kind::current, 400.0, 0.2};
+  spec.protocol = {StimulusProtocol::Kind::current, 400.0, 0.2, 3 * h};  // 3 nodes
   stimuli.stimuli.push_back(spec);
   auto run = [&](MPI_Comm comm, int pz, MonodomainParameters::Solver solver) {
     MonodomainParameters d = diffusion;

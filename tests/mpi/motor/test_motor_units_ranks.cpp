@@ -46,7 +46,8 @@ MotorUnitParameters motor_parameters() {
 
 FiberColumns whole(const MeshParameters& m) {
   const MeshSizes s = MeshSizes::of(m);
-  return {s.fibers_x, s.fibers_y, s.fiber_nodes, GridBox{0, 0, 0, s.fibers_x, s.fibers_y, s.fiber_nodes}};
+  return {s.fibers_x, s.fibers_y, s.fiber_nodes, GridBox{0, 0, 0, s.fibers_x, s.fibers_y, s.fiber_nodes},
+          m.geometry.length / static_cast<double>(s.fiber_nodes - 1)};
 }
 
 std::vector<Decomposition> decompositions() {
@@ -84,7 +85,7 @@ TEST_CASE("the same seed gives the same pool, firings and junctions on any ranks
     // with one node (the junction) on exactly one rank.
     for (const int nodes : {1, 3}) {
       MotorUnitParameters mp_nodes = motor_parameters();
-      mp_nodes.stimulus.nodes = nodes;
+      mp_nodes.stimulus.length = nodes * FiberColumns::of(mesh).element_length;
       const MotorUnits spread(mp_nodes, FiberColumns::of(mesh), 300.0, PETSC_COMM_WORLD);
       const MotorUnits single(mp_nodes, whole(mp), 300.0, PETSC_COMM_SELF);
       const auto all = single.events_between(0.0, 300.0);
@@ -101,7 +102,8 @@ TEST_CASE("the same seed gives the same pool, firings and junctions on any ranks
       if (nodes == 1)
         CHECK(test::sum_over_ranks(static_cast<long>(mine.size())) == static_cast<long>(all.size()));
       // Handed to the fiber layer, every stimulated node is scheduled once over all ranks.
-      Stimulation stimulation(mesh.fiber_box());
+      Stimulation stimulation(mesh.fiber_box(), mesh.sizes().fiber_nodes,
+                              FiberColumns::of(mesh).element_length);
       MotorUnitStimulation hookup(spread, stimulation);
       const auto scheduled = static_cast<long>(hookup.schedule_until(150.0) + hookup.schedule_until(300.0));
       CHECK(test::sum_over_ranks(scheduled) == nodes * static_cast<long>(all.size()));

@@ -24,8 +24,8 @@ inline StimulatedFibers stimulated_fibers(MPI_Comm comm, PetscInt fx, PetscInt f
   f.dm = straight_fibers(comm, fx, fy, nz, h, pz);
   PetscInt xs, ys, zs, nx, ny, nzl;
   MUSCLE_EMG_PETSC(DMDAGetCorners(f.dm, &xs, &ys, &zs, &nx, &ny, &nzl));
-  f.stimulation = std::make_unique<Stimulation>(GridBox{xs, ys, zs, nx, ny, nzl});
-  f.stimulation->schedule(stimuli, nz);
+  f.stimulation = std::make_unique<Stimulation>(GridBox{xs, ys, zs, nx, ny, nzl}, nz, h);
+  f.stimulation->schedule(stimuli);
   f.solver = std::make_unique<OperatorSplitting>(f.dm, cell, d, s, *f.stimulation);
   return f;
 }

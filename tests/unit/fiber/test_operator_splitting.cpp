@@ -51,8 +51,7 @@ double self_convergence_order(SplittingParameters::Scheme scheme, double dt) {
   // the two action potentials travel towards the ends (the upstroke is the hard part).
   StimulusSpec stimulus;
   stimulus.times = {0.0};
-  stimulus.nodes = 11;
-  stimulus.protocol = {StimulusProtocol::Kind::current, 200.0, 0.25};
+  stimulus.protocol = {StimulusProtocol::Kind::current, 200.0, 0.25, 0.11};  // 11 nodes of 100 um
   std::vector<Fiber> runs;
   for (int r = 0; r < 3; ++r) {
     runs.push_back(make_fiber(200, 0.01, {}, {}, steps(dt / std::pow(2.0, r), scheme), stimulus));
@@ -100,8 +99,7 @@ TEST_CASE("full fiber: Hodgkin and Huxley's propagated action potential, 18.8 m/
     StimulusSpec stimulus;
     stimulus.times = {0.0};
     stimulus.position = 0.0;
-    stimulus.nodes = static_cast<PetscInt>(std::lround(0.2 / h));
-    stimulus.protocol = {StimulusProtocol::Kind::current, 200.0, 0.2};
+    stimulus.protocol = {StimulusProtocol::Kind::current, 200.0, 0.2, 0.2};  // the first 2 mm
     Fiber f = make_fiber(elements, h, cell, axon, steps(dt, SplittingParameters::Scheme::strang), stimulus);
     const PetscInt k1 = std::lround(2.0 / h), k2 = std::lround(4.0 / h);
     double t1 = -1, t2 = -1, v1 = -75, v2 = -75;

@@ -45,7 +45,7 @@ motor_units:
   CHECK(p.recruitment.peak_rate == Approx(40.0));
   CHECK(p.recruitment.minimum_rate == 8.0);
   CHECK(p.innervation.spread == Approx(0.2));
-  CHECK(p.stimulus.clamp);
+  CHECK(p.stimulus.kind == StimulusProtocol::Kind::clamp);
   CHECK(p.stimulus.duration == Approx(0.01));  // opendihu's clamp length when none is given
   CHECK(p.source == FiringSource::recruitment);
 }

@@ -20,6 +20,7 @@ MotorUnitParameters motor_parameters() {
   p.source = FiringSource::csv;
   p.firing_file = csv;
   p.innervation.spread = 0.3;
+  p.stimulus = {StimulusProtocol::Kind::current, 400.0, 0.25, 0.05};  // 5 nodes of 100 um, 0.25 ms
   return p;
 }
 
@@ -31,7 +32,7 @@ TEST_CASE("MU firings reach the stimulus currents of exactly their fibers' junct
   c.fiber_nodes = 41;
   c.box = {0, 0, 0, 7, 7, 41};
   const MotorUnits units(motor_parameters(), c, 50.0, PETSC_COMM_SELF);
-  Stimulation stimulation(c.box);
+  Stimulation stimulation(c.box, c.fiber_nodes, c.element_length);
   MotorUnitStimulation hookup(units, stimulation);
   // Each firing schedules stimulus.nodes (5) nodes per fiber.
   CHECK(hookup.schedule_until(10.0) == 5 * units.events_between(0.0, 10.0).size());
@@ -73,7 +74,7 @@ TEST_CASE("a MU's fibers fire action potentials at its firing times (fiber state
   const MuscleMesh mesh(mp, PETSC_COMM_SELF);
   const FiberColumns c = FiberColumns::of(mesh);
   const MotorUnits units(motor_parameters(), c, 8.0, PETSC_COMM_SELF);
-  Stimulation stimulation(mesh.fiber_box());
+  Stimulation stimulation(mesh.fiber_box(), c.fiber_nodes, c.element_length);
   MotorUnitStimulation hookup(units, stimulation);
   hookup.schedule_until(8.0);
   OperatorSplitting fibers(mesh.fiber_dm(), HodgkinHuxleyParameters{}, MonodomainParameters{},

@@ -96,7 +96,7 @@ TEST_CASE("a rank that does not own a fiber's junction node gets none of its eve
   p.source = FiringSource::csv;
   p.firing_file = std::string(MUSCLE_EMG_SOURCE_DIR) + "/tests/data/firings_sample.csv";
   p.innervation.spread = 0.0;  // every junction at node 30 of 61
-  p.stimulus.nodes = 1;
+  p.stimulus.length = 0.001;   // below one element (100 um): the junction node
   const MotorUnits low(p, columns(7, 7, 61, 0, 30), 300.0, PETSC_COMM_SELF);    // nodes 0..29
   const MotorUnits high(p, columns(7, 7, 61, 30, 31), 300.0, PETSC_COMM_SELF);  // nodes 30..60
   CHECK(low.events_between(0.0, 300.0).empty());
@@ -104,11 +104,12 @@ TEST_CASE("a rank that does not own a fiber's junction node gets none of its eve
   CHECK_FALSE(events.empty());
   for (const auto& ev : events) CHECK(ev.k == 30);
   // Three nodes, 29..31, cross the cut: both ranks get the events (each schedules its nodes).
-  p.stimulus.nodes = 3;
+  p.stimulus.length = 0.03;  // three elements of 100 um
   const MotorUnits low3(p, columns(7, 7, 61, 0, 30), 300.0, PETSC_COMM_SELF);
   CHECK(low3.stimulated_nodes(30) == std::array<PetscInt, 2>{29, 31});
-  CHECK(low3.stimulated_nodes(0) == std::array<PetscInt, 2>{0, 2});  // shifted onto the fiber
-  CHECK(low3.stimulated_nodes(60) == std::array<PetscInt, 2>{58, 60});
+  // Shifted onto the fiber: [0, 3h] covers node 0's half element, nodes 1 and 2, half of node 3's.
+  CHECK(low3.stimulated_nodes(0) == std::array<PetscInt, 2>{0, 3});
+  CHECK(low3.stimulated_nodes(60) == std::array<PetscInt, 2>{57, 60});
   const MotorUnits whole3(p, columns(7, 7, 61, 0, 61), 300.0, PETSC_COMM_SELF);  // the same pool: zs = 0
   CHECK_FALSE(low3.events_between(0.0, 300.0).empty());
   CHECK(low3.events_between(0.0, 300.0) == whole3.events_between(0.0, 300.0));
