@@ -181,6 +181,21 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
   } catch (const RuntimeError& e) {
     throw InputError(std::string(command_line.scenario_file) + ": parallel: " + e.what());
   }
+  // Stimuli that cannot fire a fiber of this model, or a temperature at which none can.
+  if (rank_ == 0 && restart_dir_.empty()) {
+    for (const std::string& w : stimulus_warnings(stimulus_setup())) std::cerr << w << '\n';
+  }
+}
+
+StimulusSetup Simulation::stimulus_setup() const {
+  return {fiber_parameters_.cell,
+          fiber_parameters_.diffusion,
+          fiber_parameters_.splitting,
+          fiber_parameters_.stimuli,
+          motor_parameters_,
+          mesh_parameters_.geometry.length / mesh_parameters_.fiber_elements,
+          mesh_parameters_.geometry.length,
+          run_parameters_.end_time};
 }
 
 Simulation::~Simulation() = default;
@@ -634,6 +649,11 @@ void Simulation::finish() {
     emg_->emg.close();
   }
   write_summary("completed");
+  // Say when nothing happened (the firing record does not survive a restart: fresh runs only).
+  if (restart_dir_.empty()) {
+    const std::string quiet = nothing_fired_warning(fibers_->firing(), stimulus_setup(), motor_units_.get());
+    if (!quiet.empty()) log_->info(quiet);
+  }
   log_->info(
       fmt::format("output in {}: fibers.xdmf, volume.xdmf (ParaView: File > Open, pick the Xdmf3 reader), "
                   "emg.h5 (scripts/plot_emg.py draws it)",

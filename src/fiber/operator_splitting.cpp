@@ -96,7 +96,15 @@ OperatorSplitting::OperatorSplitting(DM fiber_dm, const HodgkinHuxleyParameters&
   MUSCLE_EMG_PETSC(VecGetLocalSize(states_[0], &nodes_));
   stimulus_current_.assign(static_cast<std::size_t>(nodes_), 0.0);
   firing_threshold_ = firing_threshold(cell);
-  fired_.assign(static_cast<std::size_t>(diffusion_.local_fibers()), 0);
+  fired_.assign(2 * static_cast<std::size_t>(diffusion_.local_fibers()), 0);
+  {
+    PetscInt zs, nz, global_nz;
+    MUSCLE_EMG_PETSC(DMDAGetCorners(fiber_dm, nullptr, nullptr, &zs, nullptr, nullptr, &nz));
+    MUSCLE_EMG_PETSC(DMDAGetInfo(fiber_dm, nullptr, nullptr, nullptr, &global_nz, nullptr, nullptr, nullptr,
+                                 nullptr, nullptr, nullptr, nullptr, nullptr, nullptr));
+    owns_first_slice_ = nz > 0 && zs == 0;
+    owns_last_slice_ = nz > 0 && zs + nz == global_nz;
+  }
 }
 
 double OperatorSplitting::bytes_per_node() const {
@@ -168,16 +176,18 @@ void OperatorSplitting::detect_blowup_locally(bool note_firing) {
   bool bad = false;
   for (PetscInt k = 0; k < nodes_; ++k) bad |= !(std::abs(v[k]) <= blowup_limit);
   if (note_firing && nodes_ > 0) {
-    // Node k belongs to column k % fibers (a z-slice of the local fibers is contiguous).
-    const auto fibers = static_cast<PetscInt>(fired_.size());
+    // The fiber ends this rank owns: slice 0 (k = 0) and the last slice (k = Nz - 1).
+    const auto fibers = static_cast<PetscInt>(fired_.size() / 2);
     bool any = false;
-    for (PetscInt k0 = 0; k0 < nodes_; k0 += fibers) {
+    auto note = [&](PetscInt slice, std::size_t offset) {
       for (PetscInt f = 0; f < fibers; ++f) {
-        const bool above = v[k0 + f] > firing_threshold_;
-        fired_[static_cast<std::size_t>(f)] |= static_cast<unsigned char>(above);
+        const bool above = v[slice * fibers + f] > firing_threshold_;
+        fired_[offset + static_cast<std::size_t>(f)] |= static_cast<unsigned char>(above);
         any |= above;
       }
-    }
+    };
+    if (owns_first_slice_) note(0, 0);
+    if (owns_last_slice_) note(nodes_ / fibers - 1, static_cast<std::size_t>(fibers));
     if (any && !std::isfinite(first_firing_)) first_firing_ = time();
   }
   if (!bad) return;
@@ -197,8 +207,8 @@ FiringSummary OperatorSplitting::firing() const {
   MUSCLE_EMG_PETSC(DMDAGetCorners(dm_, &xs, &ys, &zs, &nx, &ny, &nz));
   MUSCLE_EMG_PETSC(DMDAGetInfo(dm_, nullptr, &fx, &fy, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
                                nullptr, nullptr, nullptr, nullptr));
-  // The ranks that share these fiber columns (the pz parts of a fiber) combine their flags;
-  // the part with zs = 0 counts them.
+  // The ranks that share these fiber columns (the pz parts of a fiber) combine their end flags;
+  // the part with zs = 0 counts the fibers whose both ends passed the threshold.
   MPI_Comm column = MPI_COMM_NULL;
   const int colour = nx * ny > 0 && nz > 0 ? static_cast<int>(xs + fx * ys) : MPI_UNDEFINED;
   MPI_Comm_split(comm, colour, static_cast<int>(zs), &column);
@@ -208,8 +218,9 @@ FiringSummary OperatorSplitting::firing() const {
     MPI_Allreduce(fired_.data(), combined.data(), static_cast<int>(fired_.size()), MPI_UNSIGNED_CHAR, MPI_MAX,
                   column);
     MPI_Comm_free(&column);
+    const std::size_t fibers = combined.size() / 2;
     if (zs == 0)
-      for (unsigned char f : combined) local += f != 0;
+      for (std::size_t f = 0; f < fibers; ++f) local += combined[f] != 0 && combined[fibers + f] != 0;
   }
   FiringSummary summary;
   summary.fibers = static_cast<long>(fx) * static_cast<long>(fy);

@@ -17,6 +17,7 @@
 #include "muscle_emg/fiber/stimulation.hpp"
 #include "muscle_emg/io/fiber_probes.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
+#include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/motor/motor_units.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
 #include "muscle_emg/volume/electrodes.hpp"
@@ -106,6 +107,8 @@ class Simulation {
   void open_series();
   void time_loop();
   void finish();
+  /// The stimuli and the fiber model, for the warnings that nothing will fire / nothing fired.
+  StimulusSetup stimulus_setup() const;
 
   // Checkpoint/restart and what a stopped run leaves.
   void check_output_directory(const CommandLine& command_line);

@@ -18,9 +18,11 @@
 /// ranks agree, and all throw the same RuntimeError naming the time, fiber (i, j), node and a hint.
 ///
 /// Firing record: every `blowup_check_steps` steps (30 us by default, far shorter than an action
-/// potential above threshold, 0.4-1.5 ms) each rank notes which of its fiber columns have a node
-/// above firing_threshold() (E_R + 50 mV), in the same pass as the blow-up check; `firing()`
-/// combines the ranks at the end (for the warning that nothing fired).
+/// potential above threshold, 0.4-1.5 ms) the ranks that own a fiber end note which of their
+/// fibers have Vm above firing_threshold() (E_R + 50 mV) there. A fiber has fired when both its
+/// ends have: an action potential travelled the whole fiber (a strong stimulus alone raises Vm
+/// above the threshold under it, also in heat block; it does not reach the far end). `firing()`
+/// combines the ranks at the end (for the warning that nothing fired). Not saved in checkpoints.
 ///
 /// States are four global Vecs of the fiber DM (struct of arrays): Vm [mV], m, h, n [1].
 
@@ -68,10 +70,10 @@ long integer_ratio(double span, double step);
 /// velocity's crossing, docs/fiber.md).
 double firing_threshold(const HodgkinHuxleyParameters& cell);
 
-/// Which fibers have fired so far (an upward crossing of E_R + 50 mV anywhere on the fiber).
+/// Which fibers have fired so far (Vm passed E_R + 50 mV at both ends of the fiber).
 struct FiringSummary {
   long fibers = 0;        ///< fibers of the grid
-  long fired = 0;         ///< fibers that crossed the threshold at least once
+  long fired = 0;         ///< fibers whose both ends passed the threshold
   double first_time = 0;  ///< [ms] earliest noted crossing (+inf when none), to blowup_check_steps
 };
 
@@ -94,8 +96,6 @@ class OperatorSplitting {
   /// Collective. The fibers that fired so far, over all ranks (each fiber counted once, also
   /// when it is split along z).
   FiringSummary firing() const;
-  /// Not collective. Local fiber columns (i fastest) that fired so far on this rank's nodes.
-  const std::vector<unsigned char>& fired_columns() const { return fired_; }
 
   double time() const { return static_cast<double>(steps_) * splitting_.dt_splitting; }  ///< [ms]
   /// Continues from a checkpoint: `steps` splitting steps taken (the states are restored by
@@ -132,8 +132,10 @@ class OperatorSplitting {
   double blowup_time_ = std::numeric_limits<double>::infinity();
   PetscInt blowup_node_ = -1;
   double blowup_value_ = 0.0;
-  // Firing record: per local fiber column, and the first time noted on this rank.
+  // Firing record: per local fiber column at k = 0 (first half) and k = Nz - 1 (second half),
+  // and the first time noted on this rank.
   double firing_threshold_ = 0.0;
+  bool owns_first_slice_ = false, owns_last_slice_ = false;
   std::vector<unsigned char> fired_;
   double first_firing_ = std::numeric_limits<double>::infinity();
 };

@@ -6,6 +6,10 @@
 /// Events are handed over ahead of the simulation time in windows, so that a long run never
 /// holds all its stimulations at once.
 
+#include <string>
+#include <vector>
+
+#include "muscle_emg/fiber/fiber_excitability.hpp"
 #include "muscle_emg/fiber/stimulation.hpp"
 #include "muscle_emg/motor/motor_units.hpp"
 
@@ -34,5 +38,33 @@ class MotorUnitStimulation {
   int protocol_ = 0;
   double scheduled_until_ = 0.0;
 };
+
+/// Everything that stimulates the fibers of a scenario, and the model they act on: for the
+/// checks that say when nothing will happen, or nothing happened.
+struct StimulusSetup {
+  HodgkinHuxleyParameters cell;
+  MonodomainParameters diffusion;
+  SplittingParameters splitting;
+  StimuliParameters stimuli;  ///< fiber.stimuli
+  MotorUnitParameters motor;  ///< motor_units (its stimulus counts when enabled)
+  double element_length = 0;  ///< h [cm] of the fibers
+  double fiber_length = 0;    ///< [cm]
+  double end_time = 0;        ///< [ms]
+};
+
+/// Not collective (every rank computes the same; print on one). Before the run: each stimulus
+/// protocol of the scenario is tried on a test fiber of its model and element size
+/// (fiber_fires); one that does not fire gets "warning: KEY: ... does not fire ... (threshold X)",
+/// and when not even a strong pulse fires, one heat-block warning names cell.temperature and the
+/// highest temperature at which this model fires. Costs one test fiber per protocol (about 0.1 s);
+/// a few more when one fails. Empty when every stimulus fires.
+std::vector<std::string> stimulus_warnings(const StimulusSetup& setup);
+
+/// Not collective. After the run: when `firing.fired` is 0, a "warning: no fiber fired ..."
+/// naming the likely cause (no stimuli at all, stimuli after the end, no motor unit recruited
+/// or only units without fibers, stimuli below threshold, heat block); empty otherwise.
+/// `units` may be nullptr (motor units off).
+std::string nothing_fired_warning(const FiringSummary& firing, const StimulusSetup& setup,
+                                  const MotorUnits* units);
 
 }  // namespace muscle_emg
