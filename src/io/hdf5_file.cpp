@@ -7,50 +7,53 @@
 
 namespace muscle_emg {
 
-namespace {
-
-void check(herr_t status, const std::string& what) {
+void hdf5_check(herr_t status, const std::string& what) {
   if (status < 0) throw RuntimeError("HDF5: " + what + " failed");
 }
 
-hid_t checked(hid_t id, const std::string& what) {
+Hdf5Handle Hdf5Handle::checked(hid_t id, const std::string& what) {
   if (id < 0) throw RuntimeError("HDF5: " + what + " failed");
-  return id;
+  return Hdf5Handle(id);
 }
 
+void Hdf5Handle::reset(hid_t id) {
+  if (id_ >= 0) H5Idec_ref(id_);
+  id_ = id;
+}
+
+namespace {
+const auto& check = hdf5_check;
+Hdf5Handle checked(hid_t id, const std::string& what) { return Hdf5Handle::checked(id, what); }
 }  // namespace
 
 Hdf5File::Hdf5File(const std::string& path, Mode mode, MPI_Comm comm) : comm_(comm) {
-  const hid_t access = checked(H5Pcreate(H5P_FILE_ACCESS), "file access list");
+  const Hdf5Handle access = checked(H5Pcreate(H5P_FILE_ACCESS), "file access list");
   check(H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL), "MPI-IO driver");
   if (mode == Mode::create) {
-    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+    file_.reset(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access));
   } else {
-    file_ = H5Fopen(path.c_str(), mode == Mode::append ? H5F_ACC_RDWR : H5F_ACC_RDONLY, access);
+    file_.reset(H5Fopen(path.c_str(), mode == Mode::append ? H5F_ACC_RDWR : H5F_ACC_RDONLY, access));
   }
-  H5Pclose(access);
-  if (file_ < 0)
+  if (!file_.valid())
     throw RuntimeError("HDF5: cannot " + std::string(mode == Mode::create ? "create " : "open ") + path);
   transfer_ = checked(H5Pcreate(H5P_DATASET_XFER), "transfer list");
   check(H5Pset_dxpl_mpio(transfer_, H5FD_MPIO_COLLECTIVE), "collective transfer");
 }
 
 Hdf5File::~Hdf5File() {
-  if (transfer_ >= 0) H5Pclose(transfer_);
-  if (file_ >= 0) H5Fclose(file_);
+  transfer_.reset();
+  if (file_.valid()) H5Fclose(file_.release());  // the file itself: closed now, not at the last reference
 }
 
 void Hdf5File::flush() { check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush"); }
 
-hid_t Hdf5File::create_dataset(const std::string& path, hid_t type, const std::vector<hsize_t>& dims) {
-  const hid_t links = checked(H5Pcreate(H5P_LINK_CREATE), "link list");
+Hdf5Handle Hdf5File::create_dataset(const std::string& path, hid_t type, const std::vector<hsize_t>& dims) {
+  const Hdf5Handle links = checked(H5Pcreate(H5P_LINK_CREATE), "link list");
   H5Pset_create_intermediate_group(links, 1);
-  const hid_t space =
+  const Hdf5Handle space =
       checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace");
-  const hid_t set = H5Dcreate2(file_, path.c_str(), type, space, links, H5P_DEFAULT, H5P_DEFAULT);
-  H5Sclose(space);
-  H5Pclose(links);
-  return checked(set, "create dataset " + path);
+  return checked(H5Dcreate2(file_, path.c_str(), type, space, links, H5P_DEFAULT, H5P_DEFAULT),
+                 "create dataset " + path);
 }
 
 void Hdf5File::append_row(const std::string& path, const std::vector<double>& row,
@@ -65,35 +68,33 @@ void Hdf5File::append_row(const std::string& path, const std::vector<double>& ro
     max_dims.push_back(static_cast<hsize_t>(n));
     chunk.push_back(static_cast<hsize_t>(n));
   }
-  hid_t set = -1;
+  Hdf5Handle set;
   if (H5Lexists(file_, path.c_str(), H5P_DEFAULT) > 0) {
     set = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
   } else {
-    const hid_t links = checked(H5Pcreate(H5P_LINK_CREATE), "link list");
+    const Hdf5Handle links = checked(H5Pcreate(H5P_LINK_CREATE), "link list");
     H5Pset_create_intermediate_group(links, 1);
-    const hid_t layout = checked(H5Pcreate(H5P_DATASET_CREATE), "dataset creation list");
+    const Hdf5Handle layout = checked(H5Pcreate(H5P_DATASET_CREATE), "dataset creation list");
     check(H5Pset_chunk(layout, static_cast<int>(chunk.size()), chunk.data()), "chunk " + path);
-    const hid_t space =
+    const Hdf5Handle space =
         checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()), "dataspace");
-    set = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, links, layout, H5P_DEFAULT);
-    H5Sclose(space);
-    H5Pclose(layout);
-    H5Pclose(links);
-    checked(set, "create dataset " + path);
+    set = checked(H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, links, layout, H5P_DEFAULT),
+                  "create dataset " + path);
   }
-  hid_t file_space = H5Dget_space(set);
-  H5Sget_simple_extent_dims(file_space, dims.data(), nullptr);
-  H5Sclose(file_space);
+  {
+    const Hdf5Handle old_space = checked(H5Dget_space(set), "dataspace of " + path);
+    H5Sget_simple_extent_dims(old_space, dims.data(), nullptr);
+  }
   const hsize_t rows = dims[0];
   dims[0] = rows + 1;
   check(H5Dset_extent(set, dims.data()), "extend " + path);
-  file_space = H5Dget_space(set);
+  const Hdf5Handle file_space = checked(H5Dget_space(set), "dataspace of " + path);
   std::vector<hsize_t> start(dims.size(), 0), count(dims.begin(), dims.end());
   start[0] = rows;
   count[0] = 1;
   int rank = 0;
   MPI_Comm_rank(comm_, &rank);
-  const hid_t mem_space = H5Screate_simple(1, &row_size, nullptr);
+  const Hdf5Handle mem_space = checked(H5Screate_simple(1, &row_size, nullptr), "dataspace");
   if (rank == 0) {
     check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
           "hyperslab");
@@ -102,9 +103,6 @@ void Hdf5File::append_row(const std::string& path, const std::vector<double>& ro
     H5Sselect_none(mem_space);
   }
   check(H5Dwrite(set, H5T_NATIVE_DOUBLE, mem_space, file_space, transfer_, row.data()), "write " + path);
-  H5Sclose(mem_space);
-  H5Sclose(file_space);
-  H5Dclose(set);
 }
 
 void Hdf5File::write_box_typed(const std::string& path, const std::array<std::int64_t, 3>& global,
@@ -112,8 +110,8 @@ void Hdf5File::write_box_typed(const std::string& path, const std::array<std::in
   const hsize_t n = static_cast<hsize_t>(global[0] * global[1] * global[2]);
   std::vector<hsize_t> dims{n};
   if (components > 1) dims.push_back(static_cast<hsize_t>(components));
-  const hid_t set = create_dataset(path, type, dims);
-  const hid_t file_space = H5Dget_space(set);
+  const Hdf5Handle set = create_dataset(path, type, dims);
+  const Hdf5Handle file_space = checked(H5Dget_space(set), "dataspace of " + path);
   const hsize_t local = static_cast<hsize_t>(box.count());
   if (local == 0) {
     H5Sselect_none(file_space);
@@ -132,12 +130,10 @@ void Hdf5File::write_box_typed(const std::string& path, const std::array<std::in
   }
   std::vector<hsize_t> mem_dims{local > 0 ? local : 1};
   if (components > 1) mem_dims.push_back(static_cast<hsize_t>(components));
-  const hid_t mem_space = H5Screate_simple(static_cast<int>(mem_dims.size()), mem_dims.data(), nullptr);
+  const Hdf5Handle mem_space =
+      checked(H5Screate_simple(static_cast<int>(mem_dims.size()), mem_dims.data(), nullptr), "dataspace");
   if (local == 0) H5Sselect_none(mem_space);
   check(H5Dwrite(set, type, mem_space, file_space, transfer_, data), "write " + path);
-  H5Sclose(mem_space);
-  H5Sclose(file_space);
-  H5Dclose(set);
 }
 
 void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t, 3>& global,
@@ -153,22 +149,16 @@ void Hdf5File::write_box(const std::string& path, const std::array<std::int64_t,
 void Hdf5File::write_replicated_typed(const std::string& path, hid_t type, const void* data,
                                       const std::vector<std::int64_t>& shape) {
   std::vector<hsize_t> dims(shape.begin(), shape.end());
-  const hid_t set = create_dataset(path, type, dims);
+  const Hdf5Handle set = create_dataset(path, type, dims);
   hsize_t total = 1;
   for (const hsize_t d : dims) total *= d;
-  if (total == 0) {  // an empty dataset has no storage: HDF5 1.10 fails a collective write to it
-    H5Dclose(set);
-    return;
-  }
-  const hid_t file_space = H5Dget_space(set);
+  if (total == 0) return;  // an empty dataset has no storage: HDF5 1.10 fails a collective write to it
+  const Hdf5Handle file_space = checked(H5Dget_space(set), "dataspace of " + path);
   int rank = 0;
   MPI_Comm_rank(comm_, &rank);
   if (rank != 0) H5Sselect_none(file_space);
-  const hid_t mem_space = H5Scopy(file_space);
+  const Hdf5Handle mem_space = checked(H5Scopy(file_space), "dataspace");
   check(H5Dwrite(set, type, mem_space, file_space, transfer_, data), "write " + path);
-  H5Sclose(mem_space);
-  H5Sclose(file_space);
-  H5Dclose(set);
 }
 
 void Hdf5File::write_replicated(const std::string& path, const std::vector<double>& data,
@@ -183,12 +173,9 @@ void Hdf5File::write_replicated(const std::string& path, const std::vector<std::
 
 void Hdf5File::write_pieces(const std::string& path, std::int64_t global_size, std::int64_t offset,
                             const std::vector<double>& piece) {
-  const hid_t set = create_dataset(path, H5T_NATIVE_DOUBLE, {static_cast<hsize_t>(global_size)});
-  if (global_size == 0) {  // no storage to write to (see write_replicated_typed)
-    H5Dclose(set);
-    return;
-  }
-  const hid_t file_space = H5Dget_space(set);
+  const Hdf5Handle set = create_dataset(path, H5T_NATIVE_DOUBLE, {static_cast<hsize_t>(global_size)});
+  if (global_size == 0) return;  // no storage to write to (see write_replicated_typed)
+  const Hdf5Handle file_space = checked(H5Dget_space(set), "dataspace of " + path);
   const hsize_t count = piece.size();
   hsize_t start = static_cast<hsize_t>(offset);
   if (count == 0) {
@@ -197,23 +184,18 @@ void Hdf5File::write_pieces(const std::string& path, std::int64_t global_size, s
     check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &start, nullptr, &count, nullptr), "hyperslab");
   }
   const hsize_t mem_count = count > 0 ? count : 1;
-  const hid_t mem_space = H5Screate_simple(1, &mem_count, nullptr);
+  const Hdf5Handle mem_space = checked(H5Screate_simple(1, &mem_count, nullptr), "dataspace");
   if (count == 0) H5Sselect_none(mem_space);
   check(H5Dwrite(set, H5T_NATIVE_DOUBLE, mem_space, file_space, transfer_, piece.data()), "write " + path);
-  H5Sclose(mem_space);
-  H5Sclose(file_space);
-  H5Dclose(set);
 }
 
 void Hdf5File::write_attribute(const std::string& name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
+  const Hdf5Handle type = checked(H5Tcopy(H5T_C_S1), "string type");
   H5Tset_size(type, value.size() + 1);
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attribute = H5Acreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const Hdf5Handle space = checked(H5Screate(H5S_SCALAR), "dataspace");
+  const Hdf5Handle attribute =
+      checked(H5Acreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name);
   check(H5Awrite(attribute, type, value.c_str()), "attribute " + name);
-  H5Aclose(attribute);
-  H5Sclose(space);
-  H5Tclose(type);
 }
 
 bool Hdf5File::exists(const std::string& path) const {
@@ -233,14 +215,11 @@ void Hdf5File::remove(const std::string& path) {
 }
 
 std::vector<double> Hdf5File::read_all(const std::string& path) const {
-  const hid_t set = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
-  const hid_t space = H5Dget_space(set);
-  const hssize_t n = H5Sget_simple_extent_npoints(space);
-  H5Sclose(space);
+  const Hdf5Handle set = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
+  const hssize_t n = H5Sget_simple_extent_npoints(checked(H5Dget_space(set), "dataspace of " + path));
   std::vector<double> values(static_cast<std::size_t>(std::max<hssize_t>(n, 0)));
   const herr_t status =
       values.empty() ? 0 : H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, transfer_, values.data());
-  H5Dclose(set);
   check(status, "read " + path);
   return values;
 }
@@ -254,9 +233,10 @@ struct TruncateVisit {
 
 herr_t collect_extendible(hid_t object, const char* name, const H5O_info_t* info, void* data) {
   if (info->type != H5O_TYPE_DATASET) return 0;
-  const hid_t set = H5Dopen2(object, name, H5P_DEFAULT);
-  if (set < 0) return 0;
-  const hid_t space = H5Dget_space(set);
+  const Hdf5Handle set(H5Dopen2(object, name, H5P_DEFAULT));
+  if (!set.valid()) return 0;
+  const Hdf5Handle space(H5Dget_space(set));
+  if (!space.valid()) return 0;
   const int rank = H5Sget_simple_extent_ndims(space);
   if (rank > 0) {
     std::vector<hsize_t> dims(static_cast<std::size_t>(rank)), max_dims(static_cast<std::size_t>(rank));
@@ -264,8 +244,6 @@ herr_t collect_extendible(hid_t object, const char* name, const H5O_info_t* info
     auto* visit = static_cast<TruncateVisit*>(data);
     if (max_dims[0] == H5S_UNLIMITED && dims[0] > visit->rows) visit->paths.emplace_back(name);
   }
-  H5Sclose(space);
-  H5Dclose(set);
   return 0;
 }
 
@@ -275,15 +253,15 @@ void Hdf5File::truncate_rows(std::size_t rows) {
   TruncateVisit visit{static_cast<hsize_t>(rows), {}};
   check(H5Ovisit(file_, H5_INDEX_NAME, H5_ITER_NATIVE, collect_extendible, &visit), "visit datasets");
   for (const std::string& path : visit.paths) {  // the same list on every rank: collective calls
-    const hid_t set = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
-    const hid_t space = H5Dget_space(set);
-    std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
-    H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-    H5Sclose(space);
+    const Hdf5Handle set = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
+    std::vector<hsize_t> dims;
+    {
+      const Hdf5Handle space = checked(H5Dget_space(set), "dataspace of " + path);
+      dims.resize(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
+      H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    }
     dims[0] = visit.rows;
-    const herr_t status = H5Dset_extent(set, dims.data());
-    H5Dclose(set);
-    check(status, "truncate " + path);
+    check(H5Dset_extent(set, dims.data()), "truncate " + path);
   }
 }
 

@@ -17,6 +17,44 @@ namespace muscle_emg {
 
 struct GridBox;
 
+/// Owns one HDF5 identifier (file, group, dataset, dataspace, datatype, property list or
+/// attribute) and releases it when it goes out of scope, also when an exception passes
+/// (H5Idec_ref: the object closes when its last reference goes). Move-only. Never wrap the
+/// library's predefined ids (H5T_NATIVE_DOUBLE, H5P_DEFAULT, H5S_ALL).
+class Hdf5Handle {
+ public:
+  Hdf5Handle() = default;
+  explicit Hdf5Handle(hid_t id) : id_(id) {}
+  /// Takes `id`, or throws RuntimeError "HDF5: <what> failed" when it is negative (an error).
+  static Hdf5Handle checked(hid_t id, const std::string& what);
+  ~Hdf5Handle() { reset(); }
+  Hdf5Handle(Hdf5Handle&& other) noexcept : id_(other.release()) {}
+  Hdf5Handle& operator=(Hdf5Handle&& other) noexcept {
+    if (this != &other) reset(other.release());
+    return *this;
+  }
+  Hdf5Handle(const Hdf5Handle&) = delete;
+  Hdf5Handle& operator=(const Hdf5Handle&) = delete;
+
+  hid_t get() const { return id_; }
+  operator hid_t() const { return id_; }  // NOLINT: passes straight to the H5 C API
+  bool valid() const { return id_ >= 0; }
+  /// Releases the current id (if any) and takes `id`.
+  void reset(hid_t id = -1);
+  /// Gives up ownership without releasing.
+  hid_t release() {
+    const hid_t id = id_;
+    id_ = -1;
+    return id;
+  }
+
+ private:
+  hid_t id_ = -1;
+};
+
+/// Throws RuntimeError "HDF5: <what> failed" when `status` is negative.
+void hdf5_check(herr_t status, const std::string& what);
+
 class Hdf5File {
  public:
   enum class Mode { create, read, append };
@@ -27,7 +65,7 @@ class Hdf5File {
   Hdf5File(const Hdf5File&) = delete;
   Hdf5File& operator=(const Hdf5File&) = delete;
 
-  hid_t id() const { return file_; }
+  hid_t id() const { return file_.get(); }
 
   /// Collective. Writes `data` (the box's nodes in local order i, j, k fastest to slowest,
   /// `components` values each) into dataset `path` of shape [Nx Ny Nz, components]
@@ -71,13 +109,13 @@ class Hdf5File {
   void truncate_rows(std::size_t rows);
 
  private:
-  hid_t create_dataset(const std::string& path, hid_t type, const std::vector<hsize_t>& dims);
+  Hdf5Handle create_dataset(const std::string& path, hid_t type, const std::vector<hsize_t>& dims);
   void write_box_typed(const std::string& path, const std::array<std::int64_t, 3>& global, const GridBox& box,
                        int components, hid_t type, const void* data);
   void write_replicated_typed(const std::string& path, hid_t type, const void* data,
                               const std::vector<std::int64_t>& shape);
-  hid_t file_ = -1;
-  hid_t transfer_ = -1;
+  Hdf5Handle file_;
+  Hdf5Handle transfer_;
   MPI_Comm comm_;
 };
 
