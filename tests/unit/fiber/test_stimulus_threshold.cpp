@@ -110,3 +110,16 @@ TEST_CASE("stimulus: threshold against independent limits (CVODE single cell, po
   std::printf("threshold x length: 0.05 mm %.3f, 0.1 mm %.3f uA/cm\n", a * 0.005, b * 0.01);
   CHECK(a * 0.005 == Approx(b * 0.01).epsilon(0.03));
 }
+
+TEST_CASE("heat block: the default membrane fires a fiber at 32 degC, not at 34 degC",
+          "[fiber][stimulation]") {
+  const StimulusProtocol strong{StimulusProtocol::Kind::current, 2000.0, 0.5, 0.1};
+  HodgkinHuxleyParameters cell;
+  cell.temperature = 32.0;
+  CHECK(fiber_fires(cell, MonodomainParameters{}, SplittingParameters{}, strong, fiber(0.01)));
+  cell.temperature = 34.0;
+  CHECK_FALSE(fiber_fires(cell, MonodomainParameters{}, SplittingParameters{}, strong, fiber(0.01)));
+  cell.temperature = 37.0;
+  CHECK_FALSE(
+      fiber_fires(cell, MonodomainParameters{}, SplittingParameters{}, StimulusProtocol{}, fiber(0.01)));
+}
