@@ -110,3 +110,29 @@ TEST_CASE("fiber split along z: a propagating action potential agrees with one r
     CHECK(max_difference(pdm, parallel->vm(), serial->vm()) < tolerance);
   }
 }
+
+TEST_CASE("firing record: fibers whose action potential reached both ends, counted once over ranks",
+          "[fiber][mpi]") {
+  // 3 x 2 short fibers (0.4 cm), split along z over all ranks: fibers (0, 0) and (2, 1) get the
+  // default pulse in their middle, fiber (1, 0) a pulse far below threshold (its Vm passes
+  // E_R + 50 mV nowhere), the others none.
+  StimuliParameters stimuli;
+  StimulusSpec fire;
+  fire.fibers = {{0, 0}, {2, 1}};
+  fire.times = {0.0};
+  stimuli.stimuli.push_back(fire);
+  StimulusSpec weak = fire;
+  weak.fibers = {{1, 0}};
+  weak.protocol.amplitude = 20.0;
+  stimuli.stimuli.push_back(weak);
+  auto fibers =
+      test::stimulated_fibers(PETSC_COMM_WORLD, 3, 2, 41, 0.01, test::ranks(), HodgkinHuxleyParameters{},
+                              MonodomainParameters{}, SplittingParameters{}, stimuli);
+  CHECK(fibers.solver->firing().fired == 0);
+  fibers.solver->advance_to(5.0);
+  const FiringSummary summary = fibers.solver->firing();
+  CHECK(summary.fibers == 6);
+  CHECK(summary.fired == 2);
+  CHECK(summary.first_time > 0.5);  // the fronts reach the ends 0.2 cm away after about 1.5 ms
+  CHECK(summary.first_time < 3.0);
+}
