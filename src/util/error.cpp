@@ -1,5 +1,6 @@
 #include "muscle_emg/util/error.hpp"
 
+#include <cstdlib>
 #include <sstream>
 
 namespace muscle_emg {
@@ -21,6 +22,15 @@ std::string format_input_error(const SourceLocation& where, const std::string& k
 InputError::InputError(const SourceLocation& where, const std::string& key, const std::string& what,
                        const std::string& expected)
     : std::runtime_error(format_input_error(where, key, what, expected)) {}
+
+bool fault_requested(const std::string& fault) {
+  const char* list = std::getenv("MUSCLE_EMG_FAULT");
+  if (list == nullptr) return false;
+  std::stringstream items(list);
+  for (std::string item; std::getline(items, item, ',');)
+    if (item == fault) return true;
+  return false;
+}
 
 void throw_verify_failure(const char* condition, const std::string& message, const char* file, int line) {
   std::ostringstream os;
