@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "muscle_emg/util/error.hpp"
+
 #include <algorithm>
 
 namespace muscle_emg {
@@ -44,8 +46,13 @@ TestFiber test_fiber(const StimulusSetup& s) {
 // charge): when it does not fire, the membrane cannot.
 const StimulusProtocol strong{StimulusProtocol::Kind::current, 2000.0, 0.5, 0.1};
 
+// True also when the steps blow up on the test fiber: the run itself reports that, located.
 bool fires(const StimulusSetup& s, const StimulusProtocol& p) {
-  return fiber_fires(s.cell, s.diffusion, s.splitting, p, test_fiber(s));
+  try {
+    return fiber_fires(s.cell, s.diffusion, s.splitting, p, test_fiber(s));
+  } catch (const RuntimeError&) {
+    return true;
+  }
 }
 
 std::string describe(const StimulusProtocol& p) {
@@ -97,7 +104,12 @@ std::vector<std::string> stimulus_warnings(const StimulusSetup& s) {
     if (blocked) continue;
     std::string threshold;
     if (protocol.kind == StimulusProtocol::Kind::current && protocol.amplitude > 0) {
-      const double t = fiber_threshold(s.cell, s.diffusion, s.splitting, protocol, test_fiber(s), 0.02);
+      double t = 0;
+      try {
+        t = fiber_threshold(s.cell, s.diffusion, s.splitting, protocol, test_fiber(s), 0.02);
+      } catch (const RuntimeError&) {
+        continue;  // a stronger pulse blows the steps up: the run reports that
+      }
       threshold = fmt::format(
           " (its threshold here is about {:.3g} uA/cm^2; raise amplitude, duration or length)", t);
     }

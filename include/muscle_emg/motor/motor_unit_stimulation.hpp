@@ -56,7 +56,8 @@ struct StimulusSetup {
 /// protocol of the scenario is tried on a test fiber of its model and element size
 /// (fiber_fires); one that does not fire gets "warning: KEY: ... does not fire ... (threshold X)",
 /// and when not even a strong pulse fires, one heat-block warning names cell.temperature and the
-/// highest temperature at which this model fires. Costs one test fiber per protocol (about 0.1 s);
+/// highest temperature at which this model fires (steps that blow up on the test fiber: no
+/// warning, the run reports them). Costs one test fiber per protocol (about 0.1 s);
 /// a few more when one fails. Empty when every stimulus fires.
 std::vector<std::string> stimulus_warnings(const StimulusSetup& setup);
 
