@@ -223,6 +223,21 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
   const double check_start = MPI_Wtime();
   MuscleMesh::validate(mesh_parameters_, comm);  // a mesh file's contents, before any output
   mesh_check_seconds_ = MPI_Wtime() - check_start;
+  // Stimuli that cannot fire a fiber of this model, or a temperature at which none can.
+  if (rank_ == 0 && restart_dir_.empty()) {
+    for (const std::string& w : stimulus_warnings(stimulus_setup())) std::cerr << w << '\n';
+  }
+}
+
+StimulusSetup Simulation::stimulus_setup() const {
+  return {fiber_parameters_.cell,
+          fiber_parameters_.diffusion,
+          fiber_parameters_.splitting,
+          fiber_parameters_.stimuli,
+          motor_parameters_,
+          mesh_parameters_.geometry.length / mesh_parameters_.fiber_elements,
+          mesh_parameters_.geometry.length,
+          run_parameters_.end_time};
 }
 
 Simulation::~Simulation() = default;
@@ -385,8 +400,9 @@ void Simulation::build_motor_units() {
 // units drive them, each firing stimulating its MU's fibers at their junctions.
 void Simulation::build_fibers() {
   auto scope = timer_->scope("init");
-  stimulation_ = std::make_unique<Stimulation>(mesh_->fiber_box());
-  stimulation_->schedule(fiber_parameters_.stimuli, mesh_->sizes().fiber_nodes);
+  stimulation_ = std::make_unique<Stimulation>(mesh_->fiber_box(), mesh_->sizes().fiber_nodes,
+                                               FiberColumns::of(*mesh_).element_length);
+  stimulation_->schedule(fiber_parameters_.stimuli);
   fibers_ = std::make_unique<OperatorSplitting>(mesh_->fiber_dm(), fiber_parameters_.cell,
                                                 fiber_parameters_.diffusion, fiber_parameters_.splitting,
                                                 *stimulation_, timer_.get());
@@ -403,8 +419,9 @@ void Simulation::build_emg() {
   }
   auto scope = timer_->scope("3D");
   const long emg_samples = restart_dir_.empty() ? -1 : checkpoint_.at("outputs").at("emg").get<long>();
-  emg_ = std::make_unique<EmgPhase>(*mesh_, volume_parameters_, electrode_parameters_, run_parameters_.directory,
-                                    fiber_parameters_.splitting.dt_splitting, emg_samples);
+  emg_ =
+      std::make_unique<EmgPhase>(*mesh_, volume_parameters_, electrode_parameters_, run_parameters_.directory,
+                                 fiber_parameters_.splitting.dt_splitting, emg_samples);
   log_->info(emg_->describe());
 }
 
@@ -505,7 +522,8 @@ void Simulation::flush_outputs() {
 void Simulation::write_checkpoint() {
   flush_outputs();  // the counts below are what is on disk
   auto scope = timer_->scope("output");
-  nlohmann::json outputs = {{"emg", emg_ ? emg_->written_samples() : 0L}, {"probes", probes_->flushed_samples()}};
+  nlohmann::json outputs = {{"emg", emg_ ? emg_->written_samples() : 0L},
+                            {"probes", probes_->flushed_samples()}};
   if (fibers_out_) outputs["fibers"] = fibers_out_->steps();
   if (volume_out_) outputs["volume"] = volume_out_->steps();
   const nlohmann::json record = {
@@ -689,10 +707,10 @@ void Simulation::write_summary(const std::string& state) {
     log_->info(fmt::format("time {:8s} {:9.3f} s (max over ranks)", phase, stats["max"].get<double>()));
   }
   if (summary.contains("solver_iterations")) {
-    log_->info(fmt::format("3D: {} phi_e solves, {:.1f} GMRES iterations each on average; {} electrode samples",
-                           summary["solver_iterations"]["phi_e"]["solves"].get<long>(),
-                           summary["solver_iterations"]["phi_e"]["mean"].get<double>(),
-                           summary["emg"]["samples"].get<long>()));
+    log_->info(fmt::format(
+        "3D: {} phi_e solves, {:.1f} GMRES iterations each on average; {} electrode samples",
+        summary["solver_iterations"]["phi_e"]["solves"].get<long>(),
+        summary["solver_iterations"]["phi_e"]["mean"].get<double>(), summary["emg"]["samples"].get<long>()));
   }
 }
 
@@ -705,6 +723,11 @@ void Simulation::finish() {
     if (emg_) emg_->close();
   }
   write_summary("completed");
+  // Say when nothing happened (the firing record does not survive a restart: fresh runs only).
+  if (restart_dir_.empty()) {
+    const std::string quiet = nothing_fired_warning(fibers_->firing(), stimulus_setup(), motor_units_.get());
+    if (!quiet.empty()) log_->info(quiet);
+  }
   log_->info(fmt::format(
       "output in {}: fibers.xdmf, volume.xdmf (scripts/view.py draws them; ParaView: Xdmf3 Reader T), "
       "emg.h5 (scripts/plot_emg.py draws it)",

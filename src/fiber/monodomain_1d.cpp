@@ -11,8 +11,9 @@ namespace muscle_emg {
 
 void MonodomainParameters::declare(ParameterRegistry& r) {
   r.real("fiber.conductivity", Dimension::conductivity, 3.828, Range::between(0.01, 1000),
-         "Effective conductivity sigma_eff along the fibers (sigma_i sigma_e / (sigma_i + sigma_e) of 8.93 "
-         "and 6.7); 0.01 to 1000 mS/cm, as the tissue layers'.");
+         "Effective conductivity sigma_eff along the fibers. Not given: derived from volume.sigma_i and "
+         "volume.sigma_e along the fibers, sigma_i sigma_e / (sigma_i + sigma_e) (3.828 for 8.93 and 6.7); "
+         "given: used as is. 0.01 to 1000 mS/cm, as the tissue layers'.");
   r.real("fiber.surface_to_volume", Dimension::surface_to_volume, 500.0, Range::between(1, 1e5),
          "Membrane surface to volume ratio Am of the fibers; 1 to 10^5 1/cm (2/r: fibers of 2 cm to 0.2 "
          "um radius).");
@@ -29,9 +30,25 @@ void MonodomainParameters::declare(ParameterRegistry& r) {
            "-fiber_*; checked by a trial solve before the run).");
 }
 
+double harmonic_conductivity(double sigma_i, double sigma_e) {
+  return sigma_i * sigma_e / (sigma_i + sigma_e);
+}
+
 MonodomainParameters MonodomainParameters::from(const ScenarioView& s) {
   MonodomainParameters p;
   p.conductivity = s.real("fiber.conductivity");
+  if (!s.given("fiber.conductivity")) {
+    // The monodomain limit of the bidomain along the fibers: intra- and extracellular in series.
+    const std::vector<double> si = s.reals("volume.sigma_i"), se = s.reals("volume.sigma_e");
+    if (!si.empty() && !se.empty()) {
+      if (!(si[0] > 0.0)) {
+        s.fail("volume.sigma_i",
+               "no intracellular conductivity along the fibers: the fibers could not conduct",
+               "sigma_i along > 0, or fiber.conductivity given explicitly");
+      }
+      p.conductivity = harmonic_conductivity(si[0], se[0]);
+    }
+  }
   p.surface_to_volume = s.real("fiber.surface_to_volume");
   p.theta = s.real("fiber.theta");
   p.mass = s.string("fiber.mass") == "consistent" ? Mass::consistent : Mass::lumped;

@@ -7,4 +7,5 @@ target_sources(muscle_emg_core PRIVATE
   fiber_to_volume.cpp
   electrodes.cpp
   lead_fields.cpp)
-set_source_files_properties(hexahedral_elements.cpp PROPERTIES COMPILE_OPTIONS "${MUSCLE_EMG_KERNEL_FLAGS}")
+# The element kernels are hot: vector flags.
+muscle_emg_kernel_source(hexahedral_elements.cpp)

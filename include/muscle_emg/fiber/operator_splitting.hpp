@@ -17,6 +17,13 @@
 /// remembers the first; every `blowup_check_steps` steps (and at the end of advance_to) the
 /// ranks agree, and all throw the same RuntimeError naming the time, fiber (i, j), node and a hint.
 ///
+/// Firing record: every `blowup_check_steps` steps (30 us by default, far shorter than an action
+/// potential above threshold, 0.4-1.5 ms) the ranks that own a fiber end note which of their
+/// fibers have Vm above firing_threshold() (E_R + 50 mV) there. A fiber has fired when both its
+/// ends have: an action potential travelled the whole fiber (a strong stimulus alone raises Vm
+/// above the threshold under it, also in heat block; it does not reach the far end). `firing()`
+/// combines the ranks at the end (for the warning that nothing fired). Not saved in checkpoints.
+///
 /// States are four global Vecs of the fiber DM (struct of arrays): Vm [mV], m, h, n [1].
 
 #include <petscdm.h>
@@ -25,6 +32,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
 #include "muscle_emg/fiber/monodomain_1d.hpp"
@@ -58,6 +66,17 @@ struct SplittingParameters {
 /// 1e-9), else -1.
 long integer_ratio(double span, double step);
 
+/// The potential whose upward crossing counts as firing: E_R + 50 mV [mV] (the conduction
+/// velocity's crossing, docs/fiber.md).
+double firing_threshold(const HodgkinHuxleyParameters& cell);
+
+/// Which fibers have fired so far (Vm passed E_R + 50 mV at both ends of the fiber).
+struct FiringSummary {
+  long fibers = 0;        ///< fibers of the grid
+  long fired = 0;         ///< fibers whose both ends passed the threshold
+  double first_time = 0;  ///< [ms] earliest noted crossing (+inf when none), to blowup_check_steps
+};
+
 class OperatorSplitting {
  public:
   /// Collective. `fiber_dm` (see Monodomain1D) and `stimulation` must outlive this object. All
@@ -74,6 +93,9 @@ class OperatorSplitting {
   void advance_to(double t);
   /// Collective. Throws RuntimeError when any rank has seen a blow-up.
   void check_blowup();
+  /// Collective. The fibers that fired so far, over all ranks (each fiber counted once, also
+  /// when it is split along z).
+  FiringSummary firing() const;
 
   double time() const { return static_cast<double>(steps_) * splitting_.dt_splitting; }  ///< [ms]
   /// Continues from a checkpoint: `steps` splitting steps taken (the states are restored by
@@ -92,7 +114,7 @@ class OperatorSplitting {
  private:
   void react(double t0, long substeps);
   void diffuse(double t0);
-  void detect_blowup_locally();
+  void detect_blowup_locally(bool note_firing = false);
   [[noreturn]] void throw_blowup(int owner);
 
   DM dm_;
@@ -110,6 +132,12 @@ class OperatorSplitting {
   double blowup_time_ = std::numeric_limits<double>::infinity();
   PetscInt blowup_node_ = -1;
   double blowup_value_ = 0.0;
+  // Firing record: per local fiber column at k = 0 (first half) and k = Nz - 1 (second half),
+  // and the first time noted on this rank.
+  double firing_threshold_ = 0.0;
+  bool owns_first_slice_ = false, owns_last_slice_ = false;
+  std::vector<unsigned char> fired_;
+  double first_firing_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace muscle_emg

@@ -89,7 +89,8 @@ std::array<double, 3> volume_axis(const MeshParameters& p, const MeshSizes& size
 
 /// Position [cm] of 3D node (i, j, k) of the mesh of `p` (what MuscleMesh sets as its
 /// coordinates), computed without PETSc objects (for checks in --dry-run). Not collective.
-Point3 volume_node_position(const MeshParameters& p, const MeshSizes& sizes, PetscInt i, PetscInt j, PetscInt k);
+Point3 volume_node_position(const MeshParameters& p, const MeshSizes& sizes, PetscInt i, PetscInt j,
+                            PetscInt k);
 
 /// Collective. Ranks per compute node (the fewest on any node), from MPI's shared-memory split.
 int ranks_per_node(MPI_Comm comm);

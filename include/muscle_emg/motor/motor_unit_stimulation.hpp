@@ -1,18 +1,19 @@
 #pragma once
 /// @file
 /// The motor units drive the fibers: every firing of MU m schedules the MU stimulus protocol
-/// (`motor_units.stimulus`: a current pulse or a voltage clamp) at the nodes around the junction
+/// (`motor_units.stimulus`, the fiber layer's StimulusProtocol) over its length around the junction
 /// of each fiber of m, through the fiber layer's Stimulation (which owns the pulses and clamps).
 /// Events are handed over ahead of the simulation time in windows, so that a long run never
 /// holds all its stimulations at once.
 
+#include <string>
+#include <vector>
+
+#include "muscle_emg/fiber/fiber_excitability.hpp"
 #include "muscle_emg/fiber/stimulation.hpp"
 #include "muscle_emg/motor/motor_units.hpp"
 
 namespace muscle_emg {
-
-/// The fiber layer's protocol for a MU firing.
-StimulusProtocol stimulus_protocol(const MotorStimulus& stimulus);
 
 class MotorUnitStimulation {
  public:
@@ -37,5 +38,34 @@ class MotorUnitStimulation {
   int protocol_ = 0;
   double scheduled_until_ = 0.0;
 };
+
+/// Everything that stimulates the fibers of a scenario, and the model they act on: for the
+/// checks that say when nothing will happen, or nothing happened.
+struct StimulusSetup {
+  HodgkinHuxleyParameters cell;
+  MonodomainParameters diffusion;
+  SplittingParameters splitting;
+  StimuliParameters stimuli;  ///< fiber.stimuli
+  MotorUnitParameters motor;  ///< motor_units (its stimulus counts when enabled)
+  double element_length = 0;  ///< h [cm] of the fibers
+  double fiber_length = 0;    ///< [cm]
+  double end_time = 0;        ///< [ms]
+};
+
+/// Not collective (every rank computes the same; print on one). Before the run: each stimulus
+/// protocol of the scenario is tried on a test fiber of its model and element size
+/// (fiber_fires); one that does not fire gets "warning: KEY: ... does not fire ... (threshold X)",
+/// and when not even a strong pulse fires, one heat-block warning names cell.temperature and the
+/// highest temperature at which this model fires (steps that blow up on the test fiber: no
+/// warning, the run reports them). Costs one test fiber per protocol (about 0.1 s);
+/// a few more when one fails. Empty when every stimulus fires.
+std::vector<std::string> stimulus_warnings(const StimulusSetup& setup);
+
+/// Not collective. After the run: when `firing.fired` is 0, a "warning: no fiber fired ..."
+/// naming the likely cause (no stimuli at all, stimuli after the end, no motor unit recruited
+/// or only units without fibers, stimuli below threshold, heat block); empty otherwise.
+/// `units` may be nullptr (motor units off).
+std::string nothing_fired_warning(const FiringSummary& firing, const StimulusSetup& setup,
+                                  const MotorUnits* units);
 
 }  // namespace muscle_emg

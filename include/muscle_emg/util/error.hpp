@@ -42,14 +42,14 @@ class CollectiveError : public RuntimeError {
 /// MUSCLE_EMG_FAULT (a comma-separated list) names `fault`. Documented in docs/checkpoint.md.
 bool fault_requested(const std::string& fault);
 
-[[noreturn]] void throw_verify_failure(const char* condition, const std::string& message,
-                                       const char* file, int line);
+[[noreturn]] void throw_verify_failure(const char* condition, const std::string& message, const char* file,
+                                       int line);
 
 }  // namespace muscle_emg
 
 /// Always-on check: throws muscle_emg::RuntimeError with the condition, file and line.
-#define MUSCLE_EMG_VERIFY(cond, msg)                                                  \
-  do {                                                                                \
+#define MUSCLE_EMG_VERIFY(cond, msg)                                                   \
+  do {                                                                                 \
     if (!(cond)) ::muscle_emg::throw_verify_failure(#cond, (msg), __FILE__, __LINE__); \
   } while (0)
 

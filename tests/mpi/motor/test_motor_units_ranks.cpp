@@ -48,7 +48,8 @@ FiberColumns whole(const MeshParameters& m) {
   const MeshSizes s = MeshSizes::of(m);
   const auto fx = static_cast<PetscInt>(s.fibers_x), fy = static_cast<PetscInt>(s.fibers_y),
              nz = static_cast<PetscInt>(s.fiber_nodes);
-  return {fx, fy, nz, GridBox{0, 0, 0, fx, fy, nz}};
+  return {fx, fy, nz, GridBox{0, 0, 0, fx, fy, nz},
+          m.geometry.length / static_cast<double>(s.fiber_nodes - 1)};
 }
 
 std::vector<Decomposition> decompositions() {
@@ -86,7 +87,7 @@ TEST_CASE("the same seed gives the same pool, firings and junctions on any ranks
     // with one node (the junction) on exactly one rank.
     for (const int nodes : {1, 3}) {
       MotorUnitParameters mp_nodes = motor_parameters();
-      mp_nodes.stimulus.nodes = nodes;
+      mp_nodes.stimulus.length = nodes * FiberColumns::of(mesh).element_length;
       const MotorUnits spread(mp_nodes, FiberColumns::of(mesh), 300.0, PETSC_COMM_WORLD);
       const MotorUnits single(mp_nodes, whole(mp), 300.0, PETSC_COMM_SELF);
       const auto all = single.events_between(0.0, 300.0);
@@ -103,7 +104,8 @@ TEST_CASE("the same seed gives the same pool, firings and junctions on any ranks
       if (nodes == 1)
         CHECK(test::sum_over_ranks(static_cast<long>(mine.size())) == static_cast<long>(all.size()));
       // Handed to the fiber layer, every stimulated node is scheduled once over all ranks.
-      Stimulation stimulation(mesh.fiber_box());
+      Stimulation stimulation(mesh.fiber_box(), mesh.sizes().fiber_nodes,
+                              FiberColumns::of(mesh).element_length);
       MotorUnitStimulation hookup(spread, stimulation);
       const auto scheduled = static_cast<long>(hookup.schedule_until(150.0) + hookup.schedule_until(300.0));
       CHECK(test::sum_over_ranks(scheduled) == nodes * static_cast<long>(all.size()));

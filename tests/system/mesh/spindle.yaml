@@ -18,7 +18,7 @@ volume:
   stride_along: 3
 fiber:
   stimuli:
-    - {times: [0 ms], position: 0.5, nodes: 3, amplitude: 2000 uA/cm^2, duration: 0.2 ms}
+    - {times: [0 ms], position: 0.5, length: 0.5 mm, amplitude: 2000 uA/cm^2, duration: 0.2 ms}
 electrodes:
   needles:
     - {name: tip, position: [0 cm, 0.05 cm, 1.2 cm]}

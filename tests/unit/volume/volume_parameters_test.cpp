@@ -119,4 +119,3 @@ TEST_CASE("electrode sampling interval: the default becomes a whole number of sp
   CHECK(error.find("electrodes.interval") != std::string::npos);
   CHECK(error.find("99 us or 102 us") != std::string::npos);
 }
-
