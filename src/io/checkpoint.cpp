@@ -73,6 +73,23 @@ void sync_file(const std::string& path) {
   }
 }
 
+// Collective. Views (FILE_MODE_WRITE) or loads (FILE_MODE_READ) each Vec as the dataset of its
+// checkpoint name, its own object name restored afterwards.
+void transfer_vecs(const std::string& path, PetscFileMode mode,
+                   const std::vector<std::pair<std::string, Vec>>& vecs, MPI_Comm comm) {
+  PetscViewer viewer = nullptr;
+  MUSCLE_EMG_PETSC(PetscViewerHDF5Open(comm, path.c_str(), mode, &viewer));
+  for (const auto& [name, v] : vecs) {
+    const char* old_name = nullptr;
+    MUSCLE_EMG_PETSC(PetscObjectGetName(reinterpret_cast<PetscObject>(v), &old_name));
+    const std::string keep = old_name ? old_name : "";
+    MUSCLE_EMG_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), name.c_str()));
+    MUSCLE_EMG_PETSC(mode == FILE_MODE_WRITE ? VecView(v, viewer) : VecLoad(v, viewer));
+    MUSCLE_EMG_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), keep.c_str()));
+  }
+  MUSCLE_EMG_PETSC(PetscViewerDestroy(&viewer));
+}
+
 }  // namespace
 
 bool Checkpoint::exists(const std::string& directory) {
@@ -84,19 +101,7 @@ void Checkpoint::write(const std::string& directory, const nlohmann::json& recor
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const std::string final_path = path_of(directory), tmp = final_path + ".tmp";
-  {
-    PetscViewer viewer = nullptr;
-    MUSCLE_EMG_PETSC(PetscViewerHDF5Open(comm, tmp.c_str(), FILE_MODE_WRITE, &viewer));
-    for (const auto& [name, v] : vecs) {
-      const char* old_name = nullptr;
-      MUSCLE_EMG_PETSC(PetscObjectGetName(reinterpret_cast<PetscObject>(v), &old_name));
-      const std::string keep = old_name ? old_name : "";
-      MUSCLE_EMG_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), name.c_str()));
-      MUSCLE_EMG_PETSC(VecView(v, viewer));
-      MUSCLE_EMG_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), keep.c_str()));
-    }
-    MUSCLE_EMG_PETSC(PetscViewerDestroy(&viewer));
-  }
+  transfer_vecs(tmp, FILE_MODE_WRITE, vecs, comm);
   int failed = 0;
   std::string message;
   if (rank == 0) {
@@ -144,17 +149,7 @@ nlohmann::json Checkpoint::read_record(const std::string& directory, MPI_Comm co
 
 void Checkpoint::read_vecs(const std::string& directory, const std::vector<std::pair<std::string, Vec>>& vecs,
                            MPI_Comm comm) {
-  PetscViewer viewer = nullptr;
-  MUSCLE_EMG_PETSC(PetscViewerHDF5Open(comm, path_of(directory).c_str(), FILE_MODE_READ, &viewer));
-  for (const auto& [name, v] : vecs) {
-    const char* old_name = nullptr;
-    MUSCLE_EMG_PETSC(PetscObjectGetName(reinterpret_cast<PetscObject>(v), &old_name));
-    const std::string keep = old_name ? old_name : "";
-    MUSCLE_EMG_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), name.c_str()));
-    MUSCLE_EMG_PETSC(VecLoad(v, viewer));
-    MUSCLE_EMG_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), keep.c_str()));
-  }
-  MUSCLE_EMG_PETSC(PetscViewerDestroy(&viewer));
+  transfer_vecs(path_of(directory), FILE_MODE_READ, vecs, comm);
 }
 
 }  // namespace muscle_emg
