@@ -17,6 +17,7 @@
 /// (supported: ...)`) for anything the reader does not support, before returning any text.
 
 #include <string>
+#include <vector>
 
 namespace muscle_emg {
 
@@ -29,8 +30,14 @@ struct CodegenOptions {
   /// The model's own stimulus variable that the kernels' i_stim input replaces,
   /// "component/variable"; empty: detected (a current variable whose name contains "stim").
   std::string stimulus;
+  /// Algebraic variables or states ("component/variable") the table's `outputs` computes (e.g.
+  /// an active stress for force.h5), in the model's own units; empty: no outputs.
+  std::vector<std::string> outputs;
   /// The name of the extern "C" function that returns the table.
   std::string entry_point = "muscle_emg_cell_kernel";
+  /// Exponentials of arguments affine in one variable with commensurate slopes computed from one
+  /// exp and its integer powers (HH: one exp instead of six); false: one exp per argument.
+  bool merge_exponentials = true;
 };
 
 /// The generated C++ source of the CellML file at `cellml_path` (see the file comment).

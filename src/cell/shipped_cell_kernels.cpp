@@ -1,0 +1,37 @@
+// The table of shipped cell models: one entry per MUSCLE_EMG_SHIPPED_CELL_MODEL line of the
+// generated list (src/cell/CMakeLists.txt writes it beside the generated kernels).
+#include "muscle_emg/cell/shipped_cell_kernels.hpp"
+
+#include <utility>
+
+#define MUSCLE_EMG_SHIPPED_CELL_MODEL(name) \
+  extern "C" const CellKernelTable* muscle_emg_cell_kernel_##name(void);
+#include "shipped_cell_models.inc"
+#undef MUSCLE_EMG_SHIPPED_CELL_MODEL
+
+namespace muscle_emg {
+
+namespace {
+const std::vector<std::pair<std::string, CellKernelEntry>>& shipped() {
+  static const std::vector<std::pair<std::string, CellKernelEntry>> models = {
+#define MUSCLE_EMG_SHIPPED_CELL_MODEL(name) {#name, &muscle_emg_cell_kernel_##name},
+#include "shipped_cell_models.inc"
+#undef MUSCLE_EMG_SHIPPED_CELL_MODEL
+  };
+  return models;
+}
+}  // namespace
+
+const CellKernelTable* shipped_cell_kernel(const std::string& name) {
+  for (const auto& [n, entry] : shipped())
+    if (n == name) return entry();
+  return nullptr;
+}
+
+std::vector<std::string> shipped_cell_kernel_names() {
+  std::vector<std::string> names;
+  for (const auto& m : shipped()) names.push_back(m.first);
+  return names;
+}
+
+}  // namespace muscle_emg
