@@ -390,7 +390,16 @@ std::pair<Dag, std::vector<int>> merge_exponentials(const Dag& old, const std::v
         map[id] = dag.exprel_node(args[0], args[1]);
         break;
       case Leaf::none:
-        map[id] = dag.op(n.op, args, n.has_otherwise);
+        // A per-cell value divided by one that is not: times the reciprocal, computed once per
+        // call (a division costs several multiplications, and the kernel has many of these).
+        if (n.op == Op::divide && dag[args[0]].level == 2 && dag[args[1]].level < 2) {
+          const int reciprocal = dag[args[1]].leaf == Leaf::number
+                                     ? dag.number(1.0 / dag[args[1]].value)
+                                     : dag.op(Op::divide, {dag.number(1.0), args[1]});
+          map[id] = dag.op(Op::times, {args[0], reciprocal});
+        } else {
+          map[id] = dag.op(n.op, args, n.has_otherwise);
+        }
         break;
     }
   }
@@ -648,7 +657,9 @@ std::string quoted(const std::string& s) {
 /// Names nodes in one context: 'a'/'b' (the two Heun stages) or 'c' (one evaluation).
 class Printer {
  public:
-  Printer(const Dag& dag, char context) : dag_(dag), context_(context) {}
+  /// kernel: e^x by the inline kernel_exp (vectorized kernels); otherwise std::exp (reference).
+  Printer(const Dag& dag, char context, bool kernel = false)
+      : dag_(dag), context_(context), kernel_(kernel) {}
 
   std::string name(int id) const {
     const Node& n = dag_[id];
@@ -702,7 +713,7 @@ class Printer {
         return dag_.is_number(n.args[1], 2.0) ? call("std::sqrt")
                                               : "std::pow(" + arg(0) + ", 1.0 / " + arg(1) + ")";
       case Op::exp:
-        return call("std::exp");
+        return call(kernel_ ? "kernel_exp" : "std::exp");
       case Op::ln:
         return call("std::log");
       case Op::log:
@@ -788,6 +799,7 @@ class Printer {
  private:
   const Dag& dag_;
   char context_;
+  bool kernel_;
 };
 
 std::vector<char> reachable_from(const Dag& dag, const std::vector<int>& roots) {
@@ -845,26 +857,10 @@ const char* const prelude = R"(#include <cmath>
 #include <cstddef>
 
 #include "muscle_emg/cell/cell_kernel_abi.h"
+#include "muscle_emg/cell/cell_kernel_math.hpp"
 
 namespace NAMESPACE {
-namespace {
-
-// x / (e^x - 1) from x and ex = e^x, continued by its limit 1 at x = 0: the Bernoulli series
-// (through x^10, truncation < 3e-17) where |x| < 0.25, the quotient elsewhere, selected without
-// a branch; where the series is taken the quotient's denominator is 1, so no lane divides 0 by 0.
-[[gnu::always_inline]] inline double exprel(double x, double ex) {
-  const bool near_zero = std::fabs(x) < 0.25;
-  const double quotient = x / (near_zero ? 1.0 : ex - 1.0);
-  const double x2 = x * x;
-  const double series =
-      1.0 - 0.5 * x +
-      x2 * (1.0 / 12.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 30240.0 + x2 * (-1.0 / 1209600.0 + x2 * (1.0 / 47900160.0)))));
-  return near_zero ? series : quotient;
-}
-[[gnu::always_inline]] inline double select_min(double a, double b) { return b < a ? b : a; }
-[[gnu::always_inline]] inline double select_max(double a, double b) { return b > a ? b : a; }
-
-}  // namespace
+using namespace muscle_emg::cell_kernel_math;
 }  // namespace NAMESPACE
 )";
 
@@ -920,7 +916,7 @@ std::string generate_cell_kernel_source(const std::string& cellml_path, const Co
       if (dag[r].level < 2 && dag[r].leaf != Leaf::number) hoisted.push_back(r);
     std::sort(hoisted.begin(), hoisted.end());
     hoisted.erase(std::unique(hoisted.begin(), hoisted.end()), hoisted.end());
-    Printer pa(dag, 'a'), pb(dag, 'b');
+    Printer pa(dag, 'a', true), pb(dag, 'b', true);
     os << "#if !defined(MUSCLE_EMG_CELL_PART_REFERENCE)\n"
        << "namespace " << ns << " {\nnamespace {\n\n"
        << "// What the loop reads that does not depend on the cell: computed once per call.\n"
@@ -981,7 +977,7 @@ std::string generate_cell_kernel_source(const std::string& cellml_path, const Co
 
     // outputs: one evaluation per cell, no stimulus.
     const auto out_reach = reachable_from(dag, kernel.outputs);
-    Printer pc(dag, 'c');
+    Printer pc(dag, 'c', true);
     os << "void outputs(const double* p, double t, std::size_t count, const double* const* states, double* "
           "const* "
           "out) {\n";

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "kernel_trace.hpp"
+#include "muscle_emg/cell/cell_kernel_math.hpp"
 #include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
 #include "muscle_emg/cell/shipped_cell_kernels.hpp"
 
@@ -50,6 +51,21 @@ const ShippedCase shipped_cases[] = {
 };
 
 }  // namespace
+
+TEST_CASE("the kernels' inline exp is within 1 ulp of libm, exprel continuous through 0", "[cellml]") {
+  double worst = 0.0;
+  for (long i = 0; i <= 200000; ++i) {
+    const double x = -708.0 + 1417.0 * static_cast<double>(i) / 200000.0;
+    worst = std::max(worst, std::abs(cell_kernel_math::kernel_exp(x) - std::exp(x)) / std::exp(x));
+  }
+  CHECK(worst <= 2.3e-16);
+  CHECK(cell_kernel_math::kernel_exp(0.0) == 1.0);
+  CHECK(cell_kernel_math::kernel_exp(-1000.0) > 0.0);  // clamped, no subnormal or zero
+  for (double x : {-1e-9, 0.0, 1e-9, 0.2499, 0.25, -0.25, 3.0}) {
+    const double expected = x == 0.0 ? 1.0 : x / std::expm1(x);
+    CHECK(cell_kernel_math::exprel(x, std::exp(x)) == Approx(expected).epsilon(1e-15));
+  }
+}
 
 TEST_CASE("the shipped cell models are listed and their tables are complete", "[cellml]") {
   const auto names = shipped_cell_kernel_names();
