@@ -11,6 +11,7 @@
 
 #include "muscle_emg/app/command_line.hpp"
 #include "muscle_emg/app/simulation.hpp"
+#include "muscle_emg/app/single_cell_run.hpp"
 #include "muscle_emg/util/error.hpp"
 
 namespace {
@@ -56,6 +57,8 @@ int main(int argc, char** argv) {
     });
     if (!valid) {
       status = 2;
+    } else if (simulation && cli->single_cell) {
+      status = run_single_cell(*cli, PETSC_COMM_WORLD);  // the scenario checked whole above
     } else if (simulation && cli->dry_run) {
       simulation->report_dry_run(std::cout);
     } else if (simulation) {

@@ -4,7 +4,11 @@ target_sources(muscle_emg_core PRIVATE
   scenario_keys.cpp
   emg_phase.cpp
   job_estimate.cpp
-  simulation.cpp)
+  simulation.cpp
+  single_cell_run.cpp)
 # The dry-run's run-time estimate reads the calibration that bench/scaling writes in the source tree.
 set_source_files_properties(job_estimate.cpp TARGET_DIRECTORY muscle_emg_core PROPERTIES
   COMPILE_DEFINITIONS MUSCLE_EMG_CALIBRATION_FILE="${CMAKE_SOURCE_DIR}/bench/scaling/calibration.json")
+# --single-cell draws its trace with scripts/plot_cell.py of the source tree.
+set_source_files_properties(single_cell_run.cpp TARGET_DIRECTORY muscle_emg_core PROPERTIES
+  COMPILE_DEFINITIONS MUSCLE_EMG_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")

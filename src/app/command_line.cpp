@@ -32,6 +32,10 @@ CommandLine CommandLine::parse(int argc, char** argv) {
   app.add_flag("--overwrite", cl.overwrite, "Replace the output of an earlier run in the output directory");
   app.add_flag("--dry-run", cl.dry_run,
                "Validate, print the decomposition, DOF counts and memory per rank, and exit");
+  app.add_flag(
+      "--single-cell", cl.single_cell,
+      "Run one cell of the scenario's cell model (cell.integrator, fiber.dt_0d, the first fiber.stimuli "
+      "entry, simulation.end_time) and write DIR/cell.csv and its plot");
   app.add_option("--ranks", cl.dry_run_ranks, "With --dry-run: size the job for N ranks instead")
       ->check(CLI::Range(1, 10000000));
   app.add_flag("--version", version, "Print the version and exit");
@@ -56,6 +60,9 @@ CommandLine CommandLine::parse(int argc, char** argv) {
     throw InputError("command line: no scenario given (expected muscle-emg SCENARIO.yaml; see --help)");
   }
   if (cl.dry_run_ranks > 0 && !cl.dry_run) throw InputError("command line: --ranks needs --dry-run");
+  if (cl.single_cell && (cl.dry_run || !cl.restart_dir.empty()))
+    throw InputError(
+        "command line: --single-cell runs one cell (expected no --dry-run or --restart with it)");
   if (!cl.restart_dir.empty() && cl.overwrite) {
     throw InputError(
         "command line: --restart continues a run and --overwrite replaces it (expected one of them)");

@@ -11,6 +11,7 @@
 #include <ostream>
 
 #include "muscle_emg/app/simulation.hpp"
+#include "muscle_emg/cell/cell_model_keys.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
 #include "muscle_emg/io/grid_series.hpp"
 #include "muscle_emg/volume/extracellular_potential.hpp"
@@ -80,13 +81,16 @@ std::string seconds_text(double s) {
 // call named) and checked against the measured peak by tests/system/estimate (within 25 %).
 MemoryPerNode memory_per_node(const Scenario& scenario, const MeshParameters& /*mesh*/,
                               const Decomposition& d) {
-  const RunParameters run = RunParameters::from(scenario);
+  const CellModel cell = make_cell_model(scenario);
+  const RunParameters run = RunParameters::from(scenario, cell);
   const MonodomainParameters diffusion = MonodomainParameters::from(scenario);
+  const auto states = static_cast<double>(cell.state_count());
+  const auto written = static_cast<double>(run.output_states.size());
   MemoryPerNode m;
-  // OperatorSplitting: 4 state Vecs and the stimulus current; Monodomain1D's arrays
+  // OperatorSplitting: the model's state Vecs and the stimulus current; Monodomain1D's arrays
   // (values_per_node: 4, Thomas 2 more, 2 more when a fiber spans ranks).
   const bool thomas = diffusion.solver == MonodomainParameters::Solver::thomas;
-  m.fiber.push_back({"0D states + stimulus (operator_splitting.cpp)", 8.0 * 5});
+  m.fiber.push_back({"0D states + stimulus (operator_splitting.cpp)", 8.0 * (states + 1)});
   m.fiber.push_back({"1D system (monodomain_1d.cpp)", 8.0 * (4 + (thomas ? 2 + (d.pz > 1 ? 2 : 0) : 0))});
   // The fiber DMDA: coordinates as a global and a ghosted local Vec (3 doubles each), and its
   // local-to-global map and scatter indices (PETSc DMDA, ~2 x 8 B).
@@ -94,8 +98,7 @@ MemoryPerNode memory_per_node(const Scenario& scenario, const MeshParameters& /*
   if (run.write_fibers) {
     // GridSeries: the coordinates copied for /mesh/coordinates, the 2-node topology (int64) and
     // one field buffer while a step is written.
-    m.fiber.push_back(
-        {"fibers.h5 mesh + field buffers (grid_series.cpp)", 24.0 + 16 + 8 * (run.write_gates ? 4 : 1)});
+    m.fiber.push_back({"fibers.h5 mesh + field buffers (grid_series.cpp)", 24.0 + 16 + 8 * written});
   }
   // The 3D: ExtracellularPotential's two 27-point AIJ matrices (A, B: 27 x (8 B value + 4 B
   // column) per row), its Vecs (phi_e, rhs, the projected Vm, volume weights, ghosted copies:
@@ -151,7 +154,8 @@ void report_job_estimate(std::ostream& out, const Scenario& scenario, const Mesh
   const MeshSizes m = MeshSizes::of(mesh);
   const RankLoad load = rank_load(mesh, decomposition);
   const int ranks = decomposition.ranks();
-  const double fiber_dofs = 4.0 * static_cast<double>(m.fiber_grid_nodes());
+  const CellModel cell = make_cell_model(scenario);
+  const double fiber_dofs = cell.state_count() * static_cast<double>(m.fiber_grid_nodes());
   out << fmt::format("scenario     {} (valid)\n", scenario.file());
   out << fmt::format("ranks        {}\n", ranks);
   out << fmt::format("decomposition {} (x * y * z, z along the fibers)\n", decomposition.text());
@@ -159,8 +163,8 @@ void report_job_estimate(std::ostream& out, const Scenario& scenario, const Mesh
                      m.fibers_x * m.fibers_y, m.fiber_nodes);
   out << fmt::format("3D mesh      {} x {} x {} nodes ({} tissue element layers per side)\n", m.volume_x,
                      m.volume_y, m.volume_z, m.layer_elements);
-  out << fmt::format("DOFs         0D: {:.0f} (4 states per fiber node), 1D: {}, 3D: {}\n", fiber_dofs,
-                     m.fiber_grid_nodes(), m.volume_nodes());
+  out << fmt::format("DOFs         0D: {:.0f} ({} states per fiber node, cell model {}), 1D: {}, 3D: {}\n",
+                     fiber_dofs, cell.state_count(), cell.name(), m.fiber_grid_nodes(), m.volume_nodes());
   out << fmt::format("per rank     fiber nodes {}..{}, 3D nodes {}..{}\n", load.fiber_min, load.fiber_max,
                      load.volume_min, load.volume_max);
   const MemoryPerNode per_node = memory_per_node(scenario, mesh, decomposition);
@@ -172,7 +176,7 @@ void report_job_estimate(std::ostream& out, const Scenario& scenario, const Mesh
       per_node.volume_bytes());
 
   // Steps and output, as Simulation::run counts them.
-  const RunParameters run = RunParameters::from(scenario);
+  const RunParameters run = RunParameters::from(scenario, cell);
   const SplittingParameters splitting = SplittingParameters::from(scenario);
   const VolumeParameters volume = VolumeParameters::from(scenario);
   const double steps = std::ceil(run.end_time / splitting.dt_splitting - 1e-9);
@@ -187,7 +191,8 @@ void report_job_estimate(std::ostream& out, const Scenario& scenario, const Mesh
                              static_cast<double>(FiberOutputStride::kept(m.fibers_y, stride.fibers)) *
                              static_cast<double>(FiberOutputStride::kept(m.fiber_nodes, stride.nodes));
   const double volume_nodes = static_cast<double>(m.volume_nodes());
-  const double fiber_step = run.write_fibers ? 8.0 * fiber_nodes * (run.write_gates ? 4 : 1) : 0.0;
+  const auto written = static_cast<double>(run.output_states.size());
+  const double fiber_step = run.write_fibers ? 8.0 * fiber_nodes * written : 0.0;
   const double volume_step = run.write_volume ? 2 * 8.0 * volume_nodes : 0.0;
   const double mesh_bytes =
       (run.write_fibers ? 40.0 * fiber_nodes : 0.0) + (run.write_volume ? 88.0 * volume_nodes : 0.0);
@@ -197,6 +202,17 @@ void report_job_estimate(std::ostream& out, const Scenario& scenario, const Mesh
       "output       {} per fiber output step, {} per 3D output step, {} in total (meshes {})\n",
       bytes_text(fiber_step), bytes_text(volume_step), bytes_text(total), bytes_text(mesh_bytes));
   if (run.write_fibers) {
+    std::string names;
+    for (const int s : run.output_states) names += (names.empty() ? "" : ", ") + cell.field_name(s);
+    // What every state would cost, when only some are written (output.states).
+    const double all = 8.0 * fiber_nodes * cell.state_count();
+    out << fmt::format(
+        "fibers.h5    {} of the {} states ({}){}\n", run.output_states.size(), cell.state_count(),
+        run.output_states.size() > 6 ? fmt::format("{} ...", cell.field_name(run.output_states[0])) : names,
+        run.output_states.size() < static_cast<std::size_t>(cell.state_count())
+            ? fmt::format("; all {} would be {} per output step (output.states: [all])", cell.state_count(),
+                          bytes_text(all))
+            : "");
     const double share = fiber_nodes / static_cast<double>(m.fiber_grid_nodes());
     if (stride.fibers > 1 || stride.nodes > 1) {
       out << fmt::format(

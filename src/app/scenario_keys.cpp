@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "muscle_emg/app/simulation.hpp"
-#include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
+#include "muscle_emg/cell/cell_model_keys.hpp"
 #include "muscle_emg/io/grid_series.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
 #include "muscle_emg/motor/motor_units.hpp"
@@ -21,7 +21,7 @@ const ParameterRegistry& scenario_registry() {
     RunParameters::declare(r);
     FiberOutputStride::declare(r);  // output.fiber_stride, output.node_stride (fibers.h5)
     MeshParameters::declare(r);
-    HodgkinHuxleyParameters::declare(r);
+    declare_cell_keys(r);  // cell.model, cell.parameters, ..., the HH short names
     MonodomainParameters::declare(r);
     SplittingParameters::declare(r);
     StimuliParameters::declare(r);

@@ -37,7 +37,14 @@ void RunParameters::declare(ParameterRegistry& r) {
   r.string("output.directory", std::string("output"), "Output directory (the command line's --output wins).");
   r.boolean("output.fibers", true, "Write fibers.h5/.xdmf (node fields on every fiber).");
   r.boolean("output.volume", true, "Write volume.h5/.xdmf (node fields on the 3D mesh).");
-  r.boolean("output.gates", false, "Write the gating states m, h, n into fibers.h5 beside Vm.");
+  r.strings("output.states", {"Vm"},
+            "The cell model's states written into fibers.h5: Vm, state names (component/variable, or the "
+            "variable alone where unique, e.g. m, h, n of Hodgkin-Huxley), or all; each costs 8 B per fiber "
+            "node and output step (the dry run says how much).");
+  r.boolean(
+      "output.gates", false,
+      "Deprecated: true writes every state of the cell model (as output.states: [all]; for Hodgkin-Huxley "
+      "Vm, m, h, n); not together with output.states.");
   r.real("checkpoint.interval", Dimension::time, 0.0, Range::non_negative(3.6e6),
          "Simulated time between checkpoints (DIR/checkpoint.h5, each replacing the last); 0: only when a "
          "signal (SIGTERM, SIGUSR1, SIGINT) stops the run. At most 1 h, the longest simulation.end_time, and "
@@ -50,14 +57,21 @@ void RunParameters::declare(ParameterRegistry& r) {
          "most a day.");
 }
 
-RunParameters RunParameters::from(const ScenarioView& s) {
+RunParameters RunParameters::from(const ScenarioView& s, const CellModel& cell) {
   RunParameters p;
   p.end_time = s.real("simulation.end_time");
   p.output_interval = s.real("output.interval");
   p.directory = s.string("output.directory");
   p.write_fibers = s.boolean("output.fibers");
   p.write_volume = s.boolean("output.volume");
-  p.write_gates = s.boolean("output.gates");
+  p.output_states = output_state_indices(s, "output.states", cell);
+  if (s.boolean("output.gates")) {
+    if (s.given("output.states"))
+      s.fail("output.gates", "given together with output.states",
+             "output.states alone (output.gates: true is output.states: [all])");
+    p.output_states.clear();
+    for (int i = 0; i < cell.state_count(); ++i) p.output_states.push_back(i);
+  }
   p.checkpoint_interval = s.real("checkpoint.interval");
   p.checkpoint_wall_interval = s.real("checkpoint.wall_interval");
   p.progress_interval = s.real("progress.interval");
@@ -66,13 +80,14 @@ RunParameters RunParameters::from(const ScenarioView& s) {
 }
 
 FiberModelParameters FiberModelParameters::from(const ScenarioView& s, const MeshParameters& mesh) {
-  FiberModelParameters p;
-  p.cell = HodgkinHuxleyParameters::from(s);
-  p.diffusion = MonodomainParameters::from(s);
-  p.splitting = SplittingParameters::from(s);
-  p.stimuli = StimuliParameters::from(s, mesh.fibers_x, mesh.fibers_y);
-  p.probes = ProbeParameters::from(s, mesh.fibers_x, mesh.fibers_y);
-  return p;
+  CellModel cell = make_cell_model(s);
+  ProbeParameters probes = ProbeParameters::from(s, mesh.fibers_x, mesh.fibers_y, cell);
+  return {std::move(cell),
+          CellIntegratorParameters::from(s),
+          MonodomainParameters::from(s),
+          SplittingParameters::from(s),
+          StimuliParameters::from(s, mesh.fibers_x, mesh.fibers_y),
+          std::move(probes)};
 }
 
 // The firing record in JSON: per fiber (natural order) one digit, its bits the two ends
@@ -200,6 +215,13 @@ std::string shell_quoted(const std::string& text) {
   return q + "'";
 }
 
+// What a checkpoint says about the model its fiber states belong to.
+nlohmann::json cell_model_record(const CellModel& cell) {
+  std::vector<std::string> states;
+  for (int i = 0; i < cell.state_count(); ++i) states.push_back(cell.state_name(i));
+  return {{"name", cell.name()}, {"source_hash", cell.source_hash()}, {"states", states}};
+}
+
 std::string duration_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const auto s = static_cast<long>(std::lround(seconds));
@@ -214,12 +236,20 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
     : comm_(comm),
       scenario_(Scenario::from_file(command_line.scenario_file, command_line.overrides, scenario_registry())),
       mesh_parameters_(MeshParameters::from(scenario_, comm)),
-      run_parameters_(RunParameters::from(scenario_)),
+      run_parameters_(RunParameters::from(scenario_, make_cell_model(scenario_))),
       fiber_parameters_(FiberModelParameters::from(scenario_, mesh_parameters_)),
       volume_parameters_(VolumeParameters::from(scenario_)),
       electrode_parameters_(ElectrodeParameters::from(scenario_)),
       motor_parameters_(MotorUnitParameters::from(scenario_)) {
   check_run_lengths(scenario_);
+  if (fiber_parameters_.integrator.kind == CellIntegratorParameters::Kind::cvode &&
+      !command_line.single_cell) {
+    scenario_.fail(
+        "cell.integrator",
+        "cvode integrates one cell (muscle-emg SCENARIO --single-cell); the fiber solver steps its cells "
+        "by Heun",
+        "heun for a fiber run, or --single-cell");
+  }
   fiber_stride_ = FiberOutputStride::from(scenario_, mesh_parameters_);  // checked before any output
   MPI_Comm_size(comm, &ranks_);
   MPI_Comm_rank(comm, &rank_);
@@ -228,7 +258,7 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
   restart_dir_ = command_line.restart_dir;
   for (const std::string& o : command_line.overrides) overrides_text_ += " --set " + shell_quoted(o);
   overwrite_ = command_line.overwrite;
-  if (!command_line.dry_run) check_output_directory(command_line);
+  if (!command_line.dry_run && !command_line.single_cell) check_output_directory(command_line);
   int planned_ranks = ranks_;
   int per_node = mesh_parameters_.ranks_per_node;
   if (command_line.dry_run_ranks > 0) {
@@ -249,20 +279,30 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
   MuscleMesh::validate(mesh_parameters_, comm, command_line.dry_run_ranks > 0 ? nullptr : &decomposition_);
   mesh_check_seconds_ = MPI_Wtime() - check_start;
   // Stimuli that cannot fire a fiber of this model, or a temperature at which none can.
-  if (rank_ == 0 && restart_dir_.empty()) {
-    for (const std::string& w : stimulus_warnings(stimulus_setup())) std::cerr << w << '\n';
+  if (rank_ == 0 && restart_dir_.empty() && !command_line.single_cell) {
+    std::vector<TriedStimulus> tried;
+    const StimuliParameters& stimuli = fiber_parameters_.stimuli;
+    for (std::size_t n = 0; n < stimuli.stimuli.size(); ++n)
+      tried.push_back({"fiber.stimuli[" + std::to_string(n) + "]", stimuli.stimuli[n].protocol,
+                       stimuli.stimuli[n].position});
+    // Motor units stimulate at their fibers' junctions, in the innervation zone inside the fiber.
+    if (motor_parameters_.enabled) tried.push_back({"motor_units.stimulus", motor_parameters_.stimulus, 0.5});
+    for (const std::string& w : stimulus_warnings(stimulus_setup().fiber, tried)) std::cerr << w << '\n';
   }
 }
 
 StimulusSetup Simulation::stimulus_setup() const {
-  return {fiber_parameters_.cell,
-          fiber_parameters_.diffusion,
-          fiber_parameters_.splitting,
-          fiber_parameters_.stimuli,
-          motor_parameters_,
-          mesh_parameters_.geometry.length / mesh_parameters_.fiber_elements,
-          mesh_parameters_.geometry.length,
-          run_parameters_.end_time};
+  const CellModel& cell = fiber_parameters_.cell;
+  const bool hh = cell.name() == "hodgkin_huxley_1952";
+  ExcitabilitySetup fiber{cell,
+                          fiber_parameters_.diffusion,
+                          fiber_parameters_.splitting,
+                          mesh_parameters_.geometry.length / mesh_parameters_.fiber_elements,
+                          mesh_parameters_.geometry.length,
+                          hh || !cell.has_temperature()
+                              ? std::string("cell.temperature")
+                              : "cell.parameters." + cell.parameter_name(cell.temperature_parameter())};
+  return {std::move(fiber), fiber_parameters_.stimuli, motor_parameters_, run_parameters_.end_time};
 }
 
 Simulation::~Simulation() = default;
@@ -289,6 +329,7 @@ void Simulation::check_output_directory(const CommandLine& command_line) {
   if (!restart_dir_.empty()) {
     checkpoint_ = Checkpoint::read_record(dir, comm_);
     check_checkpoint_scenario();
+    check_checkpoint_cell_model();
     read_checkpoint_loop();
     return;
   }
@@ -329,6 +370,28 @@ void Simulation::check_checkpoint_scenario() const {
   if (run_parameters_.end_time <= t + 1e-12) {
     scenario_.fail("simulation.end_time", fmt::format("the checkpoint is at t = {:g} ms already", t),
                    "an end time after the checkpoint's");
+  }
+}
+
+// The checkpoint's cell model (name, source hash, states) must be this run's: the states are read by
+// name, and another model's (or another version's) states would not continue the same physics.
+// A checkpoint from before the record names its model was written by the built-in HH kernel.
+void Simulation::check_checkpoint_cell_model() const {
+  const CellModel& cell = fiber_parameters_.cell;
+  const nlohmann::json now = cell_model_record(cell);
+  const nlohmann::json saved =
+      checkpoint_.value("cell_model", nlohmann::json{{"name", "hodgkin_huxley_1952"}});
+  const bool same = saved.value("name", "") == cell.name() &&
+                    (!saved.contains("source_hash") || saved.at("source_hash") == now.at("source_hash")) &&
+                    (!saved.contains("states") || saved.at("states") == now.at("states"));
+  if (!same) {
+    scenario_.fail(
+        "cell.model",
+        fmt::format("the checkpoint in {} holds the states of the cell model {} (source {}), this run's "
+                    "is {} (source {})",
+                    restart_dir_, saved.value("name", "?"), saved.value("source_hash", "?"), cell.name(),
+                    cell.source_hash()),
+        "the model (and model version) the run started with");
   }
 }
 
@@ -452,7 +515,7 @@ void Simulation::build_fibers() {
                                                 *stimulation_, timer_.get());
   if (motor_units_) motor_stimulation_ = std::make_unique<MotorUnitStimulation>(*motor_units_, *stimulation_);
   const long probe_samples = restart_dir_.empty() ? -1 : checkpoint_.at("outputs").at("probes").get<long>();
-  probes_ = std::make_unique<FiberProbes>(fiber_parameters_.probes, mesh_->fiber_dm(),
+  probes_ = std::make_unique<FiberProbes>(fiber_parameters_.probes, fiber_parameters_.cell, mesh_->fiber_dm(),
                                           run_parameters_.directory, comm_, probe_samples);
 }
 
@@ -523,10 +586,9 @@ void Simulation::sample_electrodes(long n) {
 void Simulation::write_output(double t) {
   auto scope = timer_->scope("output");
   if (fibers_out_) {
-    std::vector<GridSeries::Field> fields{{"Vm", fibers_->vm(), 1}};
-    if (run_parameters_.write_gates) {
-      for (int g = 1; g <= 3; ++g) fields.push_back({std::string(1, "Vmhn"[g]), fibers_->state(g), 1});
-    }
+    std::vector<GridSeries::Field> fields;
+    for (const int s : run_parameters_.output_states)
+      fields.push_back({fibers_->cell().field_name(s), fibers_->state(s), 1});
     fibers_out_->write_step(t, fields);
   }
   // The 3D fields of the latest phi_e solve (and the Vm projected for it), once per solve:
@@ -541,14 +603,14 @@ void Simulation::write_output(double t) {
   }
 }
 
-// The distributed states a checkpoint holds, by name.
+// The distributed states a checkpoint holds, by name: fiber_<field name> of each cell state
+// (fiber_Vm, and for HH fiber_m, fiber_h, fiber_n).
 // (The EMG's lead fields are start-up state, recomputed; without an EmgPhase there is no phi_e.)
 static std::vector<std::pair<std::string, Vec>> saved_states(const OperatorSplitting& fibers,
                                                              const EmgPhase* emg) {
-  std::vector<std::pair<std::string, Vec>> states{{"fiber_Vm", fibers.state(0)},
-                                                  {"fiber_m", fibers.state(1)},
-                                                  {"fiber_h", fibers.state(2)},
-                                                  {"fiber_n", fibers.state(3)}};
+  std::vector<std::pair<std::string, Vec>> states;
+  for (int s = 0; s < fibers.state_count(); ++s)
+    states.emplace_back("fiber_" + fibers.cell().field_name(s), fibers.state(s));
   if (emg) {
     states.emplace_back("phi_e", emg->potential.phi_e());
     states.emplace_back("volume_vm", emg->volume_vm);
@@ -581,6 +643,7 @@ void Simulation::write_checkpoint() {
       {"time", fibers_->time()},
       {"loop", loop_.to_json()},
       {"motor_scheduled_until", motor_stimulation_ ? motor_stimulation_->scheduled_until() : 0.0},
+      {"cell_model", cell_model_record(fibers_->cell())},
       {"outputs", outputs}};
   Checkpoint::write(run_parameters_.directory, record, saved_states(*fibers_, emg_.get()), comm_);
   last_checkpoint_wall_ = MPI_Wtime();
@@ -625,7 +688,7 @@ void Simulation::time_loop() {
   const long first_step = loop_.step;
   const bool full_solves = emg_ && emg_->full_solves();
   if (loop_.step == 0) {
-    probes_->record(0.0, fibers_->vm());
+    probes_->record(0.0, fibers_->state_vecs());
     if (full_solves) solve_phi_e(0.0);
     sample_electrodes(0);
     write_output(0.0);
@@ -637,7 +700,7 @@ void Simulation::time_loop() {
     stimulate(fibers_->time() + dt);  // motor-unit firings of the coming step
     fibers_->step();                  // stimulate + react (0D) + diffuse (1D), by the splitting scheme
     const long n = ++loop_.step;
-    probes_->record(fibers_->time(), fibers_->vm());
+    probes_->record(fibers_->time(), fibers_->state_vecs());
     if (full_solves && n >= on_step(volume_parameters_.dt, loop_.next_solve)) {
       solve_phi_e(fibers_->time());
       while (on_step(volume_parameters_.dt, loop_.next_solve) <= n) ++loop_.next_solve;
@@ -725,7 +788,7 @@ void Simulation::write_summary(const std::string& state) {
                               {"py", mesh_->decomposition().py},
                               {"pz", mesh_->decomposition().pz}};
   summary["dofs"] = {{"fiber_nodes", m.fiber_grid_nodes()},
-                     {"0D", 4 * m.fiber_grid_nodes()},
+                     {"0D", fiber_parameters_.cell.state_count() * m.fiber_grid_nodes()},
                      {"1D", m.fiber_grid_nodes()},
                      {"3D", m.volume_nodes()}};
   summary["phase_seconds"] = phase_summary(*timer_, comm_);

@@ -23,9 +23,9 @@ void HodgkinHuxleyParameters::declare(ParameterRegistry& r) {
          "Q10s of channel gating lie between 1.5 and 6).");
   r.real("cell.reference_temperature", Dimension::temperature, 6.3, Range::between(-20, 50),
          "Temperature at which the gating rates are the published ones (Hodgkin-Huxley: 6.3 degC).");
-  r.real(
-      "cell.capacitance", Dimension::capacitance_density, 1.0, Range::between(0.01, 100),
-      "Membrane capacitance Cm per membrane area; 0.01 to 100 uF/cm^2 (every lipid membrane has about 1).");
+  r.real("cell.capacitance", Dimension::capacitance_density, 1.0, Range::between(0.01, 100),
+         "Membrane capacitance Cm per membrane area (the default is Hodgkin-Huxley's; any other cell.model "
+         "takes its own Cm unless this is given); 0.01 to 100 uF/cm^2 (every lipid membrane has about 1).");
   r.real("cell.g_na", Dimension::conductance_density, 120.0, Range::non_negative(1e4),
          "Maximal sodium conductance g_Na per membrane area; at most 10^4 mS/cm^2 (80 times "
          "Hodgkin-Huxley's; no membrane has more).");

@@ -19,8 +19,6 @@ std::string micro(double ms) { return fmt::format("{:g} us", ms * 1000.0); }
 
 }  // namespace
 
-double firing_threshold(const HodgkinHuxleyParameters& cell) { return cell.resting_potential + 50.0; }
-
 long integer_ratio(double span, double step) {
   const double r = span / step;
   const double n = std::round(r);
@@ -81,25 +79,26 @@ std::array<long, 2> SplittingParameters::substeps() const {
   return {n0, n1};
 }
 
-OperatorSplitting::OperatorSplitting(DM fiber_dm, const HodgkinHuxleyParameters& cell,
+OperatorSplitting::OperatorSplitting(DM fiber_dm, const CellModel& cell,
                                      const MonodomainParameters& diffusion,
                                      const SplittingParameters& splitting, Stimulation& stimulation,
                                      PhaseTimer* timer)
     : dm_(fiber_dm),
       cell_(cell),
       splitting_(splitting),
-      diffusion_(fiber_dm, diffusion, cell.capacitance, splitting.dt_1d),
+      diffusion_(fiber_dm, diffusion, cell.capacitance(), splitting.dt_1d),
       stimulation_(stimulation),
       timer_(timer),
       substeps_(splitting.substeps()) {
-  const std::array<double, 4> rest = cell_.rest_state();
-  for (std::size_t s = 0; s < 4; ++s) {
+  const std::vector<double>& rest = cell_.initial_state();
+  states_.resize(rest.size());
+  for (std::size_t s = 0; s < rest.size(); ++s) {
     MUSCLE_EMG_PETSC(DMCreateGlobalVector(fiber_dm, states_[s].out()));
     MUSCLE_EMG_PETSC(VecSet(states_[s], rest[s]));
   }
   MUSCLE_EMG_PETSC(VecGetLocalSize(states_[0], &nodes_));
   stimulus_current_.assign(static_cast<std::size_t>(nodes_), 0.0);
-  firing_threshold_ = firing_threshold(cell);
+  firing_threshold_ = cell_.firing_threshold();
   fired_.assign(2 * static_cast<std::size_t>(diffusion_.local_fibers()), 0);
   {
     PetscInt zs, nz, global_nz;
@@ -112,7 +111,8 @@ OperatorSplitting::OperatorSplitting(DM fiber_dm, const HodgkinHuxleyParameters&
 }
 
 double OperatorSplitting::bytes_per_node() const {
-  return 8.0 * (4 + 1 + diffusion_.values_per_node());  // states, stimulus current, 1D arrays
+  // states, stimulus current, 1D arrays
+  return 8.0 * (static_cast<double>(states_.size()) + 1 + diffusion_.values_per_node());
 }
 
 void OperatorSplitting::step() {
@@ -141,14 +141,17 @@ void OperatorSplitting::react(double t0, long substeps) {
   std::optional<PhaseTimer::Scope> scope;
   if (timer_) scope.emplace(*timer_, "0D");
   const double dt = splitting_.dt_0d;
-  VecWriteView vm(states_[0]), m(states_[1]), h(states_[2]), n(states_[3]);
+  std::vector<double*> states(states_.size());
+  for (std::size_t i = 0; i < states_.size(); ++i) MUSCLE_EMG_PETSC(VecGetArray(states_[i], &states[i]));
+  double* vm = states[static_cast<std::size_t>(cell_.vm_state())];
   for (long s = 0; s < substeps; ++s) {
     const double ta = t0 + static_cast<double>(s) * dt, tb = ta + dt;
     const bool current = stimulation_.current(ta, tb, stimulus_current_.data());
-    cell_.heun_step(dt, static_cast<std::size_t>(nodes_), vm.data(), m.data(), h.data(), n.data(),
+    cell_.heun_step(ta, dt, static_cast<std::size_t>(nodes_), states.data(),
                     current ? stimulus_current_.data() : nullptr);
-    stimulation_.clamp(ta, tb, vm.data());
+    stimulation_.clamp(ta, tb, vm);
   }
+  for (std::size_t i = 0; i < states_.size(); ++i) MUSCLE_EMG_PETSC(VecRestoreArray(states_[i], &states[i]));
 }
 
 void OperatorSplitting::diffuse(double t0) {
@@ -156,7 +159,8 @@ void OperatorSplitting::diffuse(double t0) {
   if (timer_) scope.emplace(*timer_, "1D");
   const double dt = splitting_.dt_1d;
   PetscScalar* vm = nullptr;
-  MUSCLE_EMG_PETSC(VecGetArray(states_[0], &vm));
+  const Vec v = this->vm();
+  MUSCLE_EMG_PETSC(VecGetArray(v, &vm));
   try {
     for (long s = 0; s < substeps_[1]; ++s) {
       diffusion_.step(vm);
@@ -165,17 +169,17 @@ void OperatorSplitting::diffuse(double t0) {
     }
   } catch (const RuntimeError&) {
     // A collective solver failure (petsc_cg sees NaN on every rank): report the blow-up's place.
-    MUSCLE_EMG_PETSC(VecRestoreArray(states_[0], &vm));
+    MUSCLE_EMG_PETSC(VecRestoreArray(v, &vm));
     detect_blowup_locally();
     check_blowup();
     throw;
   }
-  MUSCLE_EMG_PETSC(VecRestoreArray(states_[0], &vm));
+  MUSCLE_EMG_PETSC(VecRestoreArray(v, &vm));
 }
 
 void OperatorSplitting::detect_blowup_locally(bool note_firing) {
   if (blowup_node_ >= 0) return;
-  VecReadView vm(states_[0]);
+  VecReadView vm(this->vm());
   const double* v = vm.data();
   bool bad = false;
   for (PetscInt k = 0; k < nodes_; ++k) bad |= !(std::abs(v[k]) <= blowup_limit);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "muscle_emg/cell/cell_model_keys.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
 #include "muscle_emg/util/error.hpp"
 #include "muscle_emg/util/petsc.hpp"
@@ -22,12 +23,17 @@ void ProbeParameters::declare(ParameterRegistry& r) {
             "Fiber index j (y direction), below fibers.count_y (at most 65,536).");
   r.real("fiber.probes[].position", Dimension::fraction, 0.5, Range::between(0, 1),
          "Position along the fiber as a fraction of its nodes.");
+  r.strings("fiber.probes[].states", {"Vm"},
+            "The states recorded at this node: Vm, or the cell model's state names (component/variable, or "
+            "the variable alone where unique, e.g. m, h, n of Hodgkin-Huxley); all: every state.");
 }
 
-ProbeParameters ProbeParameters::from(const ScenarioView& s, long fibers_x, long fibers_y) {
+ProbeParameters ProbeParameters::from(const ScenarioView& s, long fibers_x, long fibers_y,
+                                      const CellModel& cell) {
   ProbeParameters p;
   for (const auto& item : s.records("fiber.probes")) {
-    Probe probe{item.integer("i"), item.integer("j"), item.real("position")};
+    Probe probe{item.integer("i"), item.integer("j"), item.real("position"),
+                output_state_indices(item, "states", cell)};
     if (probe.i >= fibers_x)
       item.fail("i", "fiber index outside the grid", "< fibers.count_x = " + std::to_string(fibers_x));
     if (probe.j >= fibers_y)
@@ -89,12 +95,14 @@ void write_series(hid_t file, const std::string& path, hsize_t rows, hsize_t fro
   check(ok, "append to " + path);
 }
 
-std::string series_path(std::size_t probe) { return "/probes/" + std::to_string(probe) + "/Vm"; }
+std::string series_path(std::size_t probe, const std::string& field) {
+  return "/probes/" + std::to_string(probe) + "/" + field;
+}
 
 }  // namespace
 
-FiberProbes::FiberProbes(const ProbeParameters& parameters, DM fiber_dm, const std::string& directory,
-                         MPI_Comm comm, long resume_samples)
+FiberProbes::FiberProbes(const ProbeParameters& parameters, const CellModel& cell, DM fiber_dm,
+                         const std::string& directory, MPI_Comm comm, long resume_samples)
     : dm_(fiber_dm), comm_(comm) {
   MPI_Comm_rank(comm, &rank_);
   PetscInt P = 0, xs, ys, zs, nx, ny, nz;
@@ -107,8 +115,10 @@ FiberProbes::FiberProbes(const ProbeParameters& parameters, DM fiber_dm, const s
     const bool mine =
         probe.i >= xs && probe.i < xs + nx && probe.j >= ys && probe.j < ys + ny && k >= zs && k < zs + nz;
     local_.push_back(mine ? (probe.i - xs) + nx * ((probe.j - ys) + ny * (k - zs)) : -1);
+    for (const int state : probe.states)
+      series_.push_back({nodes_.size() - 1, state, series_path(nodes_.size() - 1, cell.field_name(state))});
   }
-  values_.resize(nodes_.size());
+  values_.resize(series_.size());
   if (nodes_.empty()) return;
 
   std::vector<std::int64_t> nodes;
@@ -132,10 +142,10 @@ FiberProbes::FiberProbes(const ProbeParameters& parameters, DM fiber_dm, const s
     if (resume_samples >= 0) {
       file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
       failed = file_ < 0;
-      for (std::size_t p = 0; !failed && p <= nodes_.size(); ++p) {
+      for (std::size_t p = 0; !failed && p <= series_.size(); ++p) {
         const hsize_t rows = static_cast<hsize_t>(resume_samples);
         try {
-          write_series(file_, p == nodes_.size() ? "/time" : series_path(p), rows, 0, nullptr, 0);
+          write_series(file_, p == series_.size() ? "/time" : series_[p].path, rows, 0, nullptr, 0);
         } catch (const RuntimeError&) {
           failed = 1;
         }
@@ -148,7 +158,7 @@ FiberProbes::FiberProbes(const ProbeParameters& parameters, DM fiber_dm, const s
         write_fixed(file_, "/probes/nodes", H5T_NATIVE_INT64, nodes.data(), {count, 3});
         write_fixed(file_, "/probes/position", H5T_NATIVE_DOUBLE, positions.data(), {count, 3});
         create_series(file_, "/time");
-        for (std::size_t p = 0; p < nodes_.size(); ++p) create_series(file_, series_path(p));
+        for (const Series& series : series_) create_series(file_, series.path);
         H5Fflush(file_, H5F_SCOPE_GLOBAL);
       }
     }
@@ -164,21 +174,26 @@ FiberProbes::~FiberProbes() {
   if (file_ >= 0) H5Fclose(file_);
 }
 
-void FiberProbes::record(double t, Vec vm) {
+void FiberProbes::record(double t, const std::vector<Vec>& states) {
   if (nodes_.empty()) return;
   times_.push_back(t);
-  VecReadView v(vm);
-  for (std::size_t p = 0; p < nodes_.size(); ++p)
-    if (local_[p] >= 0) values_[p].push_back(v[local_[p]]);
+  for (std::size_t q = 0; q < series_.size(); ++q) {
+    const long node = local_[series_[q].probe];
+    if (node < 0) continue;
+    const PetscScalar* v = nullptr;  // one value: VecGetArrayRead is a pointer, no copy
+    MUSCLE_EMG_PETSC(VecGetArrayRead(states[static_cast<std::size_t>(series_[q].state)], &v));
+    values_[q].push_back(v[node]);
+    MUSCLE_EMG_PETSC(VecRestoreArrayRead(states[static_cast<std::size_t>(series_[q].state)], &v));
+  }
 }
 
 void FiberProbes::flush() {
   if (nodes_.empty()) return;
-  const std::size_t T = times_.size(), P = nodes_.size();
-  // Every probe's samples to rank 0: its owner gives them, the others zeros.
+  const std::size_t T = times_.size(), P = series_.size();
+  // Every series' samples to rank 0: its probe's owner gives them, the others zeros.
   std::vector<double> block(T * P, 0.0);
   for (std::size_t p = 0; p < P; ++p)
-    if (local_[p] >= 0)
+    if (local_[series_[p].probe] >= 0)
       std::copy(values_[p].begin(), values_[p].end(), block.begin() + static_cast<long>(p * T));
   MPI_Reduce(rank_ == 0 ? MPI_IN_PLACE : block.data(), block.data(), static_cast<int>(block.size()),
              MPI_DOUBLE, MPI_SUM, 0, comm_);
@@ -188,7 +203,7 @@ void FiberProbes::flush() {
     try {
       write_series(file_, "/time", rows, from, times_.data(), T);
       for (std::size_t p = 0; p < P; ++p)
-        write_series(file_, series_path(p), rows, from, block.data() + p * T, T);
+        write_series(file_, series_[p].path, rows, from, block.data() + p * T, T);
       check(H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0, "flush");
     } catch (const RuntimeError&) {
       failed = 1;

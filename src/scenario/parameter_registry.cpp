@@ -81,6 +81,10 @@ std::string KeySpec::type_description() const {
       return "list of integers";
     case ValueKind::records:
       return "list of maps";
+    case ValueKind::string_list:
+      return "list of strings";
+    case ValueKind::quantity_map:
+      return "map of names to numbers (with units)";
   }
   return "";
 }
@@ -142,6 +146,31 @@ void ParameterRegistry::integers(std::string path, std::vector<long> def, Range 
 
 void ParameterRegistry::records(std::string path, std::string doc) {
   add({std::move(path), ValueKind::records, Dimension::none, "[]", {}, {}, std::move(doc)});
+}
+
+void ParameterRegistry::strings(std::string path, std::vector<std::string> def, std::string doc) {
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const auto& d : def) list.push_back(d);
+  YAML::Emitter out;
+  out << YAML::Flow << list;
+  add({std::move(path),
+       ValueKind::string_list,
+       Dimension::none,
+       std::string(out.c_str()),
+       {},
+       {},
+       std::move(doc)});
+}
+
+void ParameterRegistry::quantity_map(std::string path, std::string doc) {
+  add({std::move(path), ValueKind::quantity_map, Dimension::none, "{}", {}, {}, std::move(doc)});
+}
+
+const KeySpec* ParameterRegistry::map_of_entry(const std::string& path) const {
+  const auto dot = path.rfind('.');
+  if (dot == std::string::npos) return nullptr;
+  const KeySpec* s = find(path.substr(0, dot));
+  return s && s->kind == ValueKind::quantity_map ? s : nullptr;
 }
 
 const KeySpec* ParameterRegistry::find(const std::string& path) const {

@@ -9,25 +9,11 @@
 #include <set>
 #include <sstream>
 
+#include "muscle_emg/util/edit_distance.hpp"
+
 namespace muscle_emg {
 
 namespace {
-
-// Levenshtein distance, for "did you mean" hints on unknown keys.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
 
 std::string first_key_in(const ParameterRegistry& registry, const std::string& section) {
   for (const auto& k : registry.keys()) {
@@ -223,6 +209,24 @@ std::vector<long> ScenarioView::integers(const std::string& key) const {
   return out;
 }
 
+std::vector<std::string> ScenarioView::strings(const std::string& key) const {
+  const KeySpec& s = spec(key);
+  MUSCLE_EMG_VERIFY(s.kind == ValueKind::string_list, path(key) + " is not a string list key");
+  std::vector<std::string> out;
+  for (const auto& item : value_or_default(key, s)) out.push_back(item.Scalar());
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> ScenarioView::quantity_map(const std::string& key) const {
+  const KeySpec& s = spec(key);
+  MUSCLE_EMG_VERIFY(s.kind == ValueKind::quantity_map, path(key) + " is not a map key");
+  std::vector<std::pair<std::string, std::string>> out;
+  const YAML::Node map = value_or_default(key, s);
+  for (auto it = map.begin(); it != map.end(); ++it)
+    out.emplace_back(it->first.Scalar(), it->second.Scalar());
+  return out;
+}
+
 std::vector<ScenarioView> ScenarioView::records(const std::string& key) const {
   const KeySpec& s = spec(key);
   MUSCLE_EMG_VERIFY(s.kind == ValueKind::records, path(key) + " is not a record list key");
@@ -346,7 +350,7 @@ void Scenario::apply_override(const std::string& text, int index) {
         SourceLocation{"--set", index, 1}, path, "is a section, not a key",
         "a key in it, e.g. " + with_indices_of(first_key_in(*registry_, spec_path_of(path)), path));
   }
-  if (!registry_->find(spec_path_of(path))) {
+  if (!registry_->find(spec_path_of(path)) && !registry_->map_of_entry(spec_path_of(path))) {
     throw InputError(SourceLocation{"--set", index, 1}, path, "unknown key",
                      unknown_key_hint(*registry_, path));
   }
@@ -487,6 +491,27 @@ void Scenario::validate_value(const YAML::Node& node, const KeySpec& spec, const
         throw InputError(loc, path, "value is " + kind_name(node), expected);
       }
       break;
+    case ValueKind::string_list:
+      if (!node.IsSequence()) throw InputError(loc, path, "value is " + kind_name(node), expected);
+      for (const auto& item : node)
+        if (!item.IsScalar())
+          throw InputError(location_of(item, path), path, "item is " + kind_name(item), "a name");
+      break;
+    case ValueKind::quantity_map: {
+      if (!node.IsMap()) throw InputError(loc, path, "value is " + kind_name(node), expected);
+      std::set<std::string> names;
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        const std::string name = it->first.Scalar(), entry = path + "." + name;
+        if (name.empty() || name.find('.') != std::string::npos)
+          throw InputError(location_of(it->first, entry), entry, "a name with '.' or an empty name",
+                           "names such as component/variable");
+        if (!names.insert(name).second) throw InputError(location_of(it->first, entry), entry, "given twice");
+        if (!it->second.IsScalar())
+          throw InputError(location_of(it->second, entry), entry, "value is " + kind_name(it->second),
+                           "a number with its unit, e.g. 120 mS/cm^2");
+      }
+      break;
+    }
     case ValueKind::records:
       if (!node.IsSequence()) throw InputError(loc, path, "value is " + kind_name(node), expected);
       for (std::size_t i = 0; i < node.size(); ++i) {
@@ -535,6 +560,15 @@ nlohmann::json Scenario::resolved() const {
         case ValueKind::integer_list:
           target[ptr] = view.integers(rest);
           break;
+        case ValueKind::string_list:
+          target[ptr] = view.strings(rest);
+          break;
+        case ValueKind::quantity_map: {
+          nlohmann::json map = nlohmann::json::object();
+          for (const auto& [name, text] : view.quantity_map(rest)) map[name] = text;
+          target[ptr] = map;
+          break;
+        }
         case ValueKind::records: {
           nlohmann::json items = nlohmann::json::array();
           for (const auto& item : view.records(rest)) {

@@ -1,5 +1,6 @@
 # Sources of the util layer: errors, units, timers, PETSc handles.
 target_sources(muscle_emg_core PRIVATE
+  edit_distance.cpp
   error.cpp
   petsc.cpp
   phase_timer.cpp

@@ -11,7 +11,8 @@
 #include <string>
 
 #include "muscle_emg/app/command_line.hpp"
-#include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
+#include "muscle_emg/cell/cell_model.hpp"
+#include "muscle_emg/cell/cell_model_keys.hpp"
 #include "muscle_emg/fiber/monodomain_1d.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
 #include "muscle_emg/fiber/stimulation.hpp"
@@ -29,13 +30,15 @@ namespace muscle_emg {
 /// The fiber model (0D cells, 1D diffusion, splitting, stimuli, probes), read and checked
 /// with the scenario.
 struct FiberModelParameters {
-  HodgkinHuxleyParameters cell;
+  CellModel cell;  ///< cell.model and its parameters
+  CellIntegratorParameters integrator;
   MonodomainParameters diffusion;
   SplittingParameters splitting;
   StimuliParameters stimuli;
   ProbeParameters probes;
 
-  /// Reads the keys each part declares (cell., fiber.); located InputErrors for bad input.
+  /// Reads the keys each part declares (cell., fiber.); located InputErrors for bad input
+  /// (among them cell.integrator: cvode, which integrates single cells only, --single-cell).
   static FiberModelParameters from(const ScenarioView& scenario, const MeshParameters& mesh);
 };
 
@@ -46,13 +49,16 @@ struct RunParameters {
   std::string directory = "output";
   bool write_fibers = true;
   bool write_volume = true;
-  bool write_gates = false;               ///< m, h, n into fibers.h5 beside Vm
+  /// The states written into fibers.h5 (output.states, or all of them with output.gates: true),
+  /// as indices of the cell model's states; Vm by default.
+  std::vector<int> output_states;
   double checkpoint_interval = 0.0;       ///< simulated time between checkpoints [ms], 0: none
   double checkpoint_wall_interval = 0.0;  ///< wall time between checkpoints [ms], 0: none
   double progress_interval = 10000.0;     ///< wall time between progress lines [ms]
 
   static void declare(ParameterRegistry& registry);
-  static RunParameters from(const ScenarioView& scenario);
+  /// `cell`: the scenario's cell model (make_cell_model), whose states output.states names.
+  static RunParameters from(const ScenarioView& scenario, const CellModel& cell);
 };
 
 class EmgPhase;
@@ -117,6 +123,7 @@ class Simulation {
   // Checkpoint/restart and what a stopped run leaves.
   void check_output_directory(const CommandLine& command_line);
   void check_checkpoint_scenario() const;
+  void check_checkpoint_cell_model() const;
   void read_checkpoint_loop();
   void restore_checkpoint();
   void write_checkpoint();

@@ -41,6 +41,10 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <vector>
+
+#include "muscle_emg/cell/cell_kernel_abi.h"
+#include "muscle_emg/cell/cell_model.hpp"
 
 namespace muscle_emg {
 
@@ -131,5 +135,19 @@ class HodgkinHuxley1952 {
   double phi_;     // rate factor [1]
   double inv_cm_;  // 1 / Cm [cm^2/uF]
 };
+
+/// This model behind the cell-kernel ABI (hodgkin_huxley_1952_kernel.cpp): name
+/// "hodgkin_huxley_1952", states by their CellML names (membrane/V, sodium_channel_m_gate/m,
+/// sodium_channel_h_gate/h, potassium_channel_n_gate/n), stimulus membrane/i_Stim, parameters
+/// membrane/Cm, membrane/E_R, sodium_channel/g_Na, potassium_channel/g_K, leakage_current/g_L,
+/// the reversal offsets sodium_channel/E_Na_offset, potassium_channel/E_K_offset,
+/// leakage_current/E_L_offset, and the project's temperature factor temperature/T, temperature/Q10,
+/// temperature/T_ref. Its initial state is the default constants' rest_state(). Static, immutable.
+const CellKernelTable& hodgkin_huxley_1952_kernel();
+/// The kernel's parameter array of `p` (in the table's order), and back.
+std::vector<double> hodgkin_huxley_parameter_array(const HodgkinHuxleyParameters& p);
+HodgkinHuxleyParameters hodgkin_huxley_parameters(const std::vector<double>& parameters);
+/// The CellModel of this kernel with the constants `p`.
+CellModel hodgkin_huxley_cell_model(const HodgkinHuxleyParameters& p = {});
 
 }  // namespace muscle_emg

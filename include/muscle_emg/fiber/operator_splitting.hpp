@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The fiber solve: Hodgkin-Huxley 0D cells on every fiber node coupled by the 1D monodomain
+/// The fiber solve: 0D cells of a CellModel on every fiber node coupled by the 1D monodomain
 /// diffusion along each fiber, by operator splitting of
 ///
 ///   dVm/dt = (sigma_eff d2Vm/dx2 - Am I_ion) / (Am Cm)
@@ -13,19 +13,21 @@
 /// divide exactly (Strang: dt/2 = n0 dt_0D, dt = n1 dt_1D; Godunov: dt = n0 dt_0D = n1 dt_1D),
 /// otherwise the scenario is rejected (a located InputError). Paper: 1.5 us, 1 us, 3 us.
 ///
-/// Blow-up: after every splitting step each rank checks its nodes for NaN or |Vm| > 1000 mV and
+/// Blow-up: after every splitting step each rank checks its nodes for NaN or |Vm| > 1000 mV (the
+/// model's Vm state; a NaN in another state reaches Vm within a step or two) and
 /// remembers the first; every `blowup_check_steps` steps (and at the end of advance_to) the
 /// ranks agree, and all throw the same RuntimeError naming the time, fiber (i, j), node and a hint.
 ///
 /// Firing record: every `blowup_check_steps` steps (30 us by default, far shorter than an action
 /// potential above threshold, 0.4-1.5 ms) the ranks that own a fiber end note which of their
-/// fibers have Vm above firing_threshold() (E_R + 50 mV) there. A fiber has fired when both its
-/// ends have: an action potential travelled the whole fiber (a strong stimulus alone raises Vm
-/// above the threshold under it, also in heat block; it does not reach the far end). `firing()`
-/// combines the ranks at the end (for the warning that nothing fired); firing_record() and
+/// fibers have Vm above the model's firing threshold (CellModel::firing_threshold, rest + 50 mV) there. A
+/// fiber has fired when both its ends have: an action potential travelled the whole fiber (a strong stimulus
+/// alone raises Vm above the threshold under it, also in heat block; it does not reach the far end).
+/// `firing()` combines the ranks at the end (for the warning that nothing fired); firing_record() and
 /// restore_firing() carry it through a checkpoint.
 ///
-/// States are four global Vecs of the fiber DM (struct of arrays): Vm [mV], m, h, n [1].
+/// States are the model's state_count() global Vecs of the fiber DM (struct of arrays), in the
+/// model's order; the kernel advances all local nodes in one call.
 
 #include <petscdm.h>
 
@@ -35,7 +37,7 @@
 #include <string>
 #include <vector>
 
-#include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
+#include "muscle_emg/cell/cell_model.hpp"
 #include "muscle_emg/fiber/monodomain_1d.hpp"
 #include "muscle_emg/fiber/stimulation.hpp"
 #include "muscle_emg/util/petsc.hpp"
@@ -67,11 +69,8 @@ struct SplittingParameters {
 /// 1e-9), else -1.
 long integer_ratio(double span, double step);
 
-/// The potential whose upward crossing counts as firing: E_R + 50 mV [mV] (the conduction
-/// velocity's crossing, docs/fiber.md).
-double firing_threshold(const HodgkinHuxleyParameters& cell);
-
-/// Which fibers have fired so far (Vm passed E_R + 50 mV at both ends of the fiber).
+/// Which fibers have fired so far (Vm passed the firing threshold, rest + 50 mV, at both ends of
+/// the fiber).
 struct FiringSummary {
   long fibers = 0;        ///< fibers of the grid
   long fired = 0;         ///< fibers whose both ends passed the threshold
@@ -90,7 +89,7 @@ class OperatorSplitting {
   /// Collective. `fiber_dm` (see Monodomain1D) and `stimulation` must outlive this object. All
   /// nodes start at the cell's rest state, time 0. `timer` (may be nullptr) receives the phases
   /// "0D" and "1D".
-  OperatorSplitting(DM fiber_dm, const HodgkinHuxleyParameters& cell, const MonodomainParameters& diffusion,
+  OperatorSplitting(DM fiber_dm, const CellModel& cell, const MonodomainParameters& diffusion,
                     const SplittingParameters& splitting, Stimulation& stimulation,
                     PhaseTimer* timer = nullptr);
 
@@ -112,13 +111,20 @@ class OperatorSplitting {
 
   double time() const { return static_cast<double>(steps_) * splitting_.dt_splitting; }  ///< [ms]
   /// Continues from a checkpoint: `steps` splitting steps taken (the states are restored by
-  /// the caller into state(0..3)). Not collective.
+  /// the caller into state(0..state_count - 1)). Not collective.
   void resume_at(long steps) { steps_ = steps; }
   long steps() const { return steps_; }
-  /// The states as global Vecs of the fiber DM: 0 Vm [mV], 1 m, 2 h, 3 n.
+  /// The states as global Vecs of the fiber DM, in the model's order (cell().state_name(index)).
   Vec state(int index) const { return states_[static_cast<std::size_t>(index)]; }
-  Vec vm() const { return states_[0]; }
-  const HodgkinHuxley1952& cell() const { return cell_; }
+  int state_count() const { return static_cast<int>(states_.size()); }
+  /// All states (state(0), state(1), ...).
+  std::vector<Vec> state_vecs() const {
+    std::vector<Vec> v;
+    for (const auto& s : states_) v.push_back(s);
+    return v;
+  }
+  Vec vm() const { return states_[static_cast<std::size_t>(cell_.vm_state())]; }
+  const CellModel& cell() const { return cell_; }
   const Monodomain1D& diffusion() const { return diffusion_; }
   const SplittingParameters& parameters() const { return splitting_; }
   /// Bytes this rank keeps per fiber node for states and the 1D solver.
@@ -131,13 +137,13 @@ class OperatorSplitting {
   [[noreturn]] void throw_blowup(int owner);
 
   DM dm_;
-  HodgkinHuxley1952 cell_;
+  CellModel cell_;
   SplittingParameters splitting_;
   Monodomain1D diffusion_;
   Stimulation& stimulation_;
   PhaseTimer* timer_;
   std::array<long, 2> substeps_;
-  std::array<PetscVec, 4> states_;
+  std::vector<PetscVec> states_;
   std::vector<double> stimulus_current_;
   PetscInt nodes_ = 0;
   long steps_ = 0;

@@ -39,31 +39,20 @@ class MotorUnitStimulation {
   double scheduled_until_ = 0.0;
 };
 
-/// Everything that stimulates the fibers of a scenario, and the model they act on: for the
-/// checks that say when nothing will happen, or nothing happened.
+/// Everything that stimulates the fibers of a scenario, and the fiber model they act on: for the
+/// check after the run that says why nothing happened (the checks before it, and the membrane's
+/// excitability, are the fiber layer's: fiber_excitability.hpp).
 struct StimulusSetup {
-  HodgkinHuxleyParameters cell;
-  MonodomainParameters diffusion;
-  SplittingParameters splitting;
+  ExcitabilitySetup fiber;    ///< the cell model, diffusion, splitting and fiber size
   StimuliParameters stimuli;  ///< fiber.stimuli
   MotorUnitParameters motor;  ///< motor_units (its stimulus counts when enabled)
-  double element_length = 0;  ///< h [cm] of the fibers
-  double fiber_length = 0;    ///< [cm]
   double end_time = 0;        ///< [ms]
 };
 
-/// Not collective (every rank computes the same; print on one). Before the run: each stimulus
-/// protocol of the scenario is tried on a test fiber of its model and element size
-/// (fiber_fires); one that does not fire gets "warning: KEY: ... does not fire ... (threshold X)",
-/// and when not even a strong pulse fires, one heat-block warning names cell.temperature and the
-/// highest temperature at which this model fires (steps that blow up on the test fiber: no
-/// warning, the run reports them). Costs one test fiber per protocol (about 0.1 s);
-/// a few more when one fails. Empty when every stimulus fires.
-std::vector<std::string> stimulus_warnings(const StimulusSetup& setup);
-
 /// Not collective. After the run: when `firing.fired` is 0, a "warning: no fiber fired ..."
 /// naming the likely cause (no stimuli at all, stimuli after the end, no motor unit recruited
-/// or only units without fibers, stimuli below threshold, heat block); empty otherwise.
+/// or only units without fibers, stimuli below threshold, a membrane that nothing excites:
+/// unexcitable_warning); empty otherwise.
 /// `units` may be nullptr (motor units off).
 std::string nothing_fired_warning(const FiringSummary& firing, const StimulusSetup& setup,
                                   const MotorUnits* units);

@@ -17,7 +17,18 @@
 
 namespace muscle_emg {
 
-enum class ValueKind { real, integer, boolean, string, choice, real_list, integer_list, records };
+enum class ValueKind {
+  real,
+  integer,
+  boolean,
+  string,
+  choice,
+  real_list,
+  integer_list,
+  records,
+  string_list,   ///< a YAML sequence of strings (names)
+  quantity_map,  ///< a YAML map of free names to scalars (e.g. cell.parameters); its owner checks them
+};
 
 /// Closed or open bounds of a number, in internal units. Every number key is bounded on both
 /// sides (the registry refuses an unbounded declaration): by what the build can hold and by
@@ -72,9 +83,16 @@ class ParameterRegistry {
   void integers(std::string path, std::vector<long> def, Range range, std::string doc);
   /// A YAML sequence of maps whose members are declared as `path[].member` (default: empty list).
   void records(std::string path, std::string doc);
+  /// A YAML sequence of strings.
+  void strings(std::string path, std::vector<std::string> def, std::string doc);
+  /// A YAML map whose names are not declared (the owner checks them, e.g. a cell model's
+  /// parameters) to scalar values (quantities with units); default: empty. Names may not hold '.'.
+  void quantity_map(std::string path, std::string doc);
 
   /// The declaration of `path` ("a.b", or "a.list[].member"), or nullptr when undeclared.
   const KeySpec* find(const std::string& path) const;
+  /// The quantity_map key whose entry `path` ("a.map.name") is, or nullptr.
+  const KeySpec* map_of_entry(const std::string& path) const;
   /// True when `path` is a proper prefix of some declared key (a section such as "cell").
   bool is_section(const std::string& path) const;
   const std::vector<KeySpec>& keys() const { return keys_; }

@@ -29,6 +29,10 @@ class ScenarioView {
   std::string string(const std::string& key) const;
   std::vector<double> reals(const std::string& key) const;
   std::vector<long> integers(const std::string& key) const;
+  std::vector<std::string> strings(const std::string& key) const;
+  /// The entries of a quantity_map key in the order given: {name, value text}. The location of
+  /// entry `name` is location(key + "." + name).
+  std::vector<std::pair<std::string, std::string>> quantity_map(const std::string& key) const;
   /// The items of a record list, each a view whose keys are the members.
   std::vector<ScenarioView> records(const std::string& key) const;
   /// True when the key was given (in the file or by --set), false when it takes its default.

@@ -3,6 +3,7 @@ muscle_emg_unit_test(test_cell
   test_hodgkin_huxley_rates.cpp
   test_hodgkin_huxley_kernel.cpp
   test_hodgkin_huxley_cvode.cpp
+  test_cell_model.cpp
   single_cell.cpp)
 target_link_libraries(test_cell PRIVATE
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "fiber_grid.hpp"
+#include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
 
 namespace muscle_emg::test {
@@ -17,9 +18,8 @@ struct StimulatedFibers {
 
 // Collective on comm. fx x fy fibers of nz nodes, spacing h [cm], pz ranks along the fibers.
 inline StimulatedFibers stimulated_fibers(MPI_Comm comm, PetscInt fx, PetscInt fy, PetscInt nz, double h,
-                                          int pz, const HodgkinHuxleyParameters& cell,
-                                          const MonodomainParameters& d, const SplittingParameters& s,
-                                          const StimuliParameters& stimuli) {
+                                          int pz, const CellModel& cell, const MonodomainParameters& d,
+                                          const SplittingParameters& s, const StimuliParameters& stimuli) {
   StimulatedFibers f;
   f.dm = straight_fibers(comm, fx, fy, nz, h, pz);
   PetscInt xs, ys, zs, nx, ny, nzl;
@@ -28,6 +28,14 @@ inline StimulatedFibers stimulated_fibers(MPI_Comm comm, PetscInt fx, PetscInt f
   f.stimulation->schedule(stimuli);
   f.solver = std::make_unique<OperatorSplitting>(f.dm, cell, d, s, *f.stimulation);
   return f;
+}
+
+// The same with the Hodgkin-Huxley model of constants `cell`.
+inline StimulatedFibers stimulated_fibers(MPI_Comm comm, PetscInt fx, PetscInt fy, PetscInt nz, double h,
+                                          int pz, const HodgkinHuxleyParameters& cell,
+                                          const MonodomainParameters& d, const SplittingParameters& s,
+                                          const StimuliParameters& stimuli) {
+  return stimulated_fibers(comm, fx, fy, nz, h, pz, hodgkin_huxley_cell_model(cell), d, s, stimuli);
 }
 
 }  // namespace muscle_emg::test

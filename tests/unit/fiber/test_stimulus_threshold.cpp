@@ -25,7 +25,7 @@ double threshold(double duration, double length, double h, double fiber_length =
   StimulusProtocol p;
   p.duration = duration;
   p.length = length;
-  return fiber_threshold(HodgkinHuxleyParameters{}, MonodomainParameters{}, SplittingParameters{}, p,
+  return fiber_threshold(hodgkin_huxley_cell_model(), MonodomainParameters{}, SplittingParameters{}, p,
                          fiber(h, fiber_length), 0.005);
 }
 
@@ -61,14 +61,14 @@ TEST_CASE("stimulus: the defaults excite the default fiber at any element size, 
   const SplittingParameters splitting;
   for (const double h : {0.02, 0.01, 0.005, 0.0025}) {
     CAPTURE(h);
-    CHECK(fiber_fires(cell, diffusion, splitting, StimulusProtocol{}, fiber(h)));
+    CHECK(fiber_fires(hodgkin_huxley_cell_model(cell), diffusion, splitting, StimulusProtocol{}, fiber(h)));
     // The former fiber.stimuli default: 400 uA/cm^2 for 0.1 ms on one node (0.1 mm at 100 um).
-    CHECK_FALSE(fiber_fires(cell, diffusion, splitting, {StimulusProtocol::Kind::current, 400.0, 0.1, 0.01},
-                            fiber(h)));
+    CHECK_FALSE(fiber_fires(hodgkin_huxley_cell_model(cell), diffusion, splitting,
+                            {StimulusProtocol::Kind::current, 400.0, 0.1, 0.01}, fiber(h)));
   }
   // A clamp of the default length and opendihu's 20 mV for 0.01 ms fires too.
-  CHECK(fiber_fires(cell, diffusion, splitting, {StimulusProtocol::Kind::clamp, 20.0, 0.01, 0.05},
-                    fiber(0.01)));
+  CHECK(fiber_fires(hodgkin_huxley_cell_model(cell), diffusion, splitting,
+                    {StimulusProtocol::Kind::clamp, 20.0, 0.01, 0.05}, fiber(0.01)));
 }
 
 TEST_CASE("stimulus: the threshold does not depend on the element size", "[fiber][stimulation]") {
@@ -116,12 +116,14 @@ TEST_CASE("heat block: the default membrane fires a fiber at 32 degC, not at 34 
   const StimulusProtocol strong{StimulusProtocol::Kind::current, 2000.0, 0.5, 0.1};
   HodgkinHuxleyParameters cell;
   cell.temperature = 32.0;
-  CHECK(fiber_fires(cell, MonodomainParameters{}, SplittingParameters{}, strong, fiber(0.01)));
+  CHECK(fiber_fires(hodgkin_huxley_cell_model(cell), MonodomainParameters{}, SplittingParameters{}, strong,
+                    fiber(0.01)));
   cell.temperature = 34.0;
-  CHECK_FALSE(fiber_fires(cell, MonodomainParameters{}, SplittingParameters{}, strong, fiber(0.01)));
+  CHECK_FALSE(fiber_fires(hodgkin_huxley_cell_model(cell), MonodomainParameters{}, SplittingParameters{},
+                          strong, fiber(0.01)));
   cell.temperature = 37.0;
-  CHECK_FALSE(
-      fiber_fires(cell, MonodomainParameters{}, SplittingParameters{}, StimulusProtocol{}, fiber(0.01)));
+  CHECK_FALSE(fiber_fires(hodgkin_huxley_cell_model(cell), MonodomainParameters{}, SplittingParameters{},
+                          StimulusProtocol{}, fiber(0.01)));
 }
 
 TEST_CASE("stimulus at a fiber end: its threshold is that of its mirror image in the middle",
@@ -135,7 +137,7 @@ TEST_CASE("stimulus at a fiber end: its threshold is that of its mirror image in
     p.length = length;
     TestFiber f = fiber(0.01, fiber_length);
     f.position = position;
-    return fiber_threshold(HodgkinHuxleyParameters{}, MonodomainParameters{}, SplittingParameters{}, p, f,
+    return fiber_threshold(hodgkin_huxley_cell_model(), MonodomainParameters{}, SplittingParameters{}, p, f,
                            0.005);
   };
   const double end = at(0.0, 0.05, 1.0), far_end = at(1.0, 0.05, 1.0);
@@ -149,7 +151,7 @@ TEST_CASE("stimulus at a fiber end: its threshold is that of its mirror image in
   p.amplitude = 0.5 * (end + middle);  // fires at the end, not in the middle
   TestFiber f = fiber(0.01);
   f.position = 0.0;
-  CHECK(fiber_fires(HodgkinHuxleyParameters{}, MonodomainParameters{}, SplittingParameters{}, p, f));
+  CHECK(fiber_fires(hodgkin_huxley_cell_model(), MonodomainParameters{}, SplittingParameters{}, p, f));
   f.position = 0.5;
-  CHECK_FALSE(fiber_fires(HodgkinHuxleyParameters{}, MonodomainParameters{}, SplittingParameters{}, p, f));
+  CHECK_FALSE(fiber_fires(hodgkin_huxley_cell_model(), MonodomainParameters{}, SplittingParameters{}, p, f));
 }

@@ -4,6 +4,7 @@
 #include <set>
 #include <tuple>
 
+#include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
 #include "muscle_emg/motor/motor_unit_stimulation.hpp"
 
@@ -77,7 +78,7 @@ TEST_CASE("a MU's fibers fire action potentials at its firing times (fiber state
   Stimulation stimulation(mesh.fiber_box(), c.fiber_nodes, c.element_length);
   MotorUnitStimulation hookup(units, stimulation);
   hookup.schedule_until(8.0);
-  OperatorSplitting fibers(mesh.fiber_dm(), HodgkinHuxleyParameters{}, MonodomainParameters{},
+  OperatorSplitting fibers(mesh.fiber_dm(), hodgkin_huxley_cell_model(), MonodomainParameters{},
                            SplittingParameters{}, stimulation);
   // The first time each fiber's junction node exceeds 0 mV.
   std::vector<double> upstroke(16, -1.0);
