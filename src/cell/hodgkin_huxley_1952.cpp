@@ -17,32 +17,40 @@ namespace muscle_emg {
 
 void HodgkinHuxleyParameters::declare(ParameterRegistry& r) {
   r.real("cell.temperature", Dimension::temperature, 6.3, Range::between(-20, 50),
-         "Temperature of the cells; all gating rates scale by q10^((T - reference_temperature)/10).");
+         "hodgkin_huxley_1952 only: Temperature of the cells; all gating rates scale by q10^((T - "
+         "reference_temperature)/10).");
   r.real("cell.q10", Dimension::none, 3.0, Range::between(1, 10),
-         "Factor by which the gating rates grow per 10 degC (Hodgkin-Huxley 1952: 3); 1 to 10 (measured "
+         "hodgkin_huxley_1952 only: Factor by which the gating rates grow per 10 degC (Hodgkin-Huxley 1952: "
+         "3); 1 to 10 (measured "
          "Q10s of channel gating lie between 1.5 and 6).");
   r.real("cell.reference_temperature", Dimension::temperature, 6.3, Range::between(-20, 50),
-         "Temperature at which the gating rates are the published ones (Hodgkin-Huxley: 6.3 degC).");
+         "hodgkin_huxley_1952 only: Temperature at which the gating rates are the published ones "
+         "(Hodgkin-Huxley: 6.3 degC).");
   r.real("cell.capacitance", Dimension::capacitance_density, 1.0, Range::between(0.01, 100),
          "Membrane capacitance Cm per membrane area (the default is Hodgkin-Huxley's; any other cell.model "
          "takes its own Cm unless this is given); 0.01 to 100 uF/cm^2 (every lipid membrane has about 1).");
   r.real("cell.g_na", Dimension::conductance_density, 120.0, Range::non_negative(1e4),
-         "Maximal sodium conductance g_Na per membrane area; at most 10^4 mS/cm^2 (80 times "
+         "hodgkin_huxley_1952 only: Maximal sodium conductance g_Na per membrane area; at most 10^4 mS/cm^2 "
+         "(80 times "
          "Hodgkin-Huxley's; no membrane has more).");
   r.real("cell.g_k", Dimension::conductance_density, 36.0, Range::non_negative(1e4),
-         "Maximal potassium conductance g_K per membrane area; at most 10^4 mS/cm^2, as g_Na.");
+         "hodgkin_huxley_1952 only: Maximal potassium conductance g_K per membrane area; at most 10^4 "
+         "mS/cm^2, as g_Na.");
   r.real("cell.g_l", Dimension::conductance_density, 0.3, Range::non_negative(1e4),
-         "Leak conductance g_L per membrane area; at most 10^4 mS/cm^2, as g_Na.");
+         "hodgkin_huxley_1952 only: Leak conductance g_L per membrane area; at most 10^4 mS/cm^2, as g_Na.");
   r.real("cell.resting_potential", Dimension::voltage, -75.0, Range::between(-200, 100),
-         "Resting potential E_R; the rates are functions of Vm - E_R and the reversal potentials offsets "
+         "hodgkin_huxley_1952 only: Resting potential E_R; the rates are functions of Vm - E_R and the "
+         "reversal potentials offsets "
          "from it.");
   r.real("cell.e_na_offset", Dimension::voltage, 115.0, Range::magnitude(500),
-         "Sodium reversal potential minus E_R; within 500 mV (a Nernst potential of a 10^8-fold "
+         "hodgkin_huxley_1952 only: Sodium reversal potential minus E_R; within 500 mV (a Nernst potential "
+         "of a 10^8-fold "
          "concentration ratio).");
   r.real("cell.e_k_offset", Dimension::voltage, -12.0, Range::magnitude(500),
-         "Potassium reversal potential minus E_R; within 500 mV, as e_na_offset.");
+         "hodgkin_huxley_1952 only: Potassium reversal potential minus E_R; within 500 mV, as e_na_offset.");
   r.real("cell.e_l_offset", Dimension::voltage, 10.613, Range::magnitude(500),
-         "Leak reversal potential minus E_R (10.613 mV: zero net current at rest); within 500 mV, as "
+         "hodgkin_huxley_1952 only: Leak reversal potential minus E_R (10.613 mV: zero net current at rest); "
+         "within 500 mV, as "
          "e_na_offset.");
 }
 
