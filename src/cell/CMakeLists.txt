@@ -1,8 +1,13 @@
-# Sources of the cell layer: the 0D membrane models.
+# Sources of the cell layer: the 0D membrane models, the interface the other layers see them by
+# (CellModel, cell.* keys), the built-in models' registry and a single cell on its own.
 target_sources(muscle_emg_core PRIVATE
+  cell_model.cpp
+  cell_model_keys.cpp
   hodgkin_huxley_1952.cpp
+  hodgkin_huxley_1952_kernel.cpp
   hodgkin_huxley_1952_reference.cpp
-  shipped_cell_kernels.cpp)
+  shipped_cell_kernels.cpp
+  single_cell.cpp)
 # The Heun kernel is hot: vector flags. The reference form is the scalar baseline: no vectorizing.
 muscle_emg_kernel_source(hodgkin_huxley_1952.cpp)
 muscle_emg_source_flags(hodgkin_huxley_1952_reference.cpp -fno-tree-vectorize)
@@ -57,3 +62,6 @@ muscle_emg_shipped_cell_model(shorten_2007_slow_twitch new_slow_TK_2014_12_08.ce
   --stimulus wal_environment/I_HH --vm wal_environment/vS --output razumova/stress)
 file(CONFIGURE OUTPUT ${_generated}/shipped_cell_models.inc CONTENT "${_shipped_list}")
 target_include_directories(muscle_emg_core PRIVATE ${_generated})
+# CVODE integrates single cells (cell.integrator: cvode).
+target_link_libraries(muscle_emg_core PUBLIC
+  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)

@@ -4,6 +4,7 @@ muscle_emg_unit_test(test_cell
   test_hodgkin_huxley_kernel.cpp
   test_hodgkin_huxley_cvode.cpp
   single_cell.cpp
+  test_cell_model.cpp
   test_cellml_kernels.cpp
   test_cellml_reader.cpp
   kernel_trace.cpp)
