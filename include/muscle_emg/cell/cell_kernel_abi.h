@@ -1,6 +1,6 @@
 /* The binary contract between muscle-emg and a cell model's compiled kernel.
  *
- * Every cell model, shipped (generated from inputs/models/*.cellml at build time and linked in)
+ * Every cell model, shipped (generated from inputs/models/NAME.cellml at build time and linked in)
  * or a user's own (generated from their CellML file at start-up and compiled into a plugin that
  * is loaded with dlopen), is one CellKernelTable. A plugin exports
  *
