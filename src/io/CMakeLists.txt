@@ -3,6 +3,7 @@ target_sources(muscle_emg_core PRIVATE
   checkpoint.cpp
   emg_file.cpp
   fiber_probes.cpp
+  force_file.cpp
   grid_series.cpp
   hdf5_file.cpp
   motor_unit_record.cpp

@@ -7,6 +7,12 @@
 
 namespace muscle_emg::test {
 
+inline int rank() {
+  int r = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &r);
+  return r;
+}
+
 inline int ranks() {
   int size = 1;
   MPI_Comm_size(PETSC_COMM_WORLD, &size);

@@ -1,1 +1,2 @@
 muscle_emg_mpi_test(test_hdf5_file_mpi test_hdf5_file_mpi.cpp)
+muscle_emg_mpi_test(test_force_file_mpi test_force_file_mpi.cpp)
