@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
@@ -289,6 +290,22 @@ void broadcast(BuildResult& result, int root, MPI_Comm comm) {
   broadcast(result.error, root, comm);
 }
 
+/// Collective: a barrier at which the ranks that arrive early sleep instead of spinning (MPI
+/// implementations poll in blocking collectives), so that the node's waiting ranks leave the
+/// cores to the compiler. Polls without pause for 2 ms (a cache hit), then sleeps from 1 ms,
+/// backing off to 20 ms.
+void wait_idle(MPI_Comm comm) {
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Ibarrier(comm, &request);
+  int done = 0;
+  const double spin_until = MPI_Wtime() + 2e-3;
+  while (!done && MPI_Wtime() < spin_until) MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  for (long pause_us = 1000; !done; pause_us = std::min(2 * pause_us, 20000L)) {
+    ::usleep(static_cast<useconds_t>(pause_us));
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  }
+}
+
 /// Collective: throws on every rank the error of the lowest rank that has one.
 void agree_or_throw(const std::string& error, MPI_Comm comm) {
   int rank = 0, size = 1;
@@ -391,6 +408,7 @@ const CellKernelTable& load_cell_kernel_plugin(const std::string& source_text,
   MPI_Comm_rank(node, &node_rank);
   BuildResult build;
   if (node_rank == 0) build = find_or_compile(source_text, paths, compiler, options);
+  wait_idle(node);
   broadcast(build, 0, node);
   MPI_Comm_free(&node);
   agree_or_throw(build.ok ? "" : build.error, comm);
