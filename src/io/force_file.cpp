@@ -10,18 +10,18 @@
 
 namespace muscle_emg {
 
-ForceNodes force_nodes(const MuscleMesh& mesh, const MotorUnitPool& pool) {
+ForceNodes force_nodes(const MuscleMesh& mesh, const MotorUnitPool* pool) {
   const GridBox& box = mesh.fiber_box();
   ForceNodes nodes;
   nodes.fibers = mesh.sizes().fibers_x * mesh.sizes().fibers_y;
-  nodes.units = pool.count();
+  nodes.units = pool != nullptr ? pool->count() : 0;
   nodes.fiber.reserve(static_cast<std::size_t>(box.count()));
   nodes.unit.reserve(static_cast<std::size_t>(box.count()));
   for (PetscInt k = box.zs; k < box.zs + box.nz; ++k)
     for (PetscInt j = box.ys; j < box.ys + box.ny; ++j)
       for (PetscInt i = box.xs; i < box.xs + box.nx; ++i) {
         nodes.fiber.push_back(i + mesh.sizes().fibers_x * j);
-        nodes.unit.push_back(pool.motor_unit_of(i, j));
+        nodes.unit.push_back(pool != nullptr ? pool->motor_unit_of(i, j) : -1);
       }
   return nodes;
 }

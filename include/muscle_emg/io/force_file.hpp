@@ -43,8 +43,8 @@ struct ForceNodes {
 
 /// Not collective. The nodes of `mesh`'s owned fiber box in its local storage order (i fastest,
 /// then j, then k: the order of the fiber state Vecs), fiber (i, j) = i + Fx j, with the motor
-/// units of `pool`.
-ForceNodes force_nodes(const MuscleMesh& mesh, const MotorUnitPool& pool);
+/// units of `pool` (nullptr: a run without motor units, only the muscle's sum).
+ForceNodes force_nodes(const MuscleMesh& mesh, const MotorUnitPool* pool);
 
 class ForceFile {
  public:

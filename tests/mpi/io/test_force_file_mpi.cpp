@@ -161,7 +161,7 @@ TEST_CASE("a mesh's fiber nodes map to the motor units of its pool on any decomp
     mp.requested = d;
     const MuscleMesh mesh(mp, PETSC_COMM_WORLD);
     const MotorUnits units(motor, FiberColumns::of(mesh), 10.0, PETSC_COMM_WORLD);
-    const ForceNodes nodes = force_nodes(mesh, units.pool());
+    const ForceNodes nodes = force_nodes(mesh, &units.pool());
     REQUIRE(nodes.fiber.size() == static_cast<std::size_t>(mesh.fiber_box().count()));
     // Activation 1 on fiber f's nodes at k, scaled by f + 1: fiber means f + 1, known per unit
     // from the pool's own table of the owned fibers (reduced over ranks).
@@ -188,4 +188,17 @@ TEST_CASE("a mesh's fiber nodes map to the motor units of its pool on any decomp
     const double all = 0.5 * (mp.fibers_x * mp.fibers_y) * (mp.fibers_x * mp.fibers_y + 1);
     REQUIRE(file.read_all("/muscle_activation")[0] == Approx(all).epsilon(1e-13));
   }
+  // Without motor units: the muscle's sum only.
+  const MuscleMesh mesh(mp, PETSC_COMM_WORLD);
+  const ForceNodes nodes = force_nodes(mesh, nullptr);
+  REQUIRE(nodes.units == 0);
+  std::vector<double> ones(nodes.fiber.size(), 1.0);
+  const std::string path = output("test_force_file_no_units");
+  {
+    ForceFile file(path, nodes, "active_stress", PETSC_COMM_WORLD);
+    file.record(0.0, ones.data());
+  }
+  const Hdf5File file(path, Hdf5File::Mode::read, PETSC_COMM_WORLD);
+  REQUIRE_FALSE(file.exists("/unit_activation"));
+  REQUIRE(file.read_all("/muscle_activation")[0] == Approx(mp.fibers_x * mp.fibers_y).epsilon(1e-13));
 }
