@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -280,4 +281,17 @@ TEST_CASE("the default cache folder comes from MUSCLE_EMG_CACHE, XDG_CACHE_HOME 
   restore("MUSCLE_EMG_CACHE", cache);
   restore("XDG_CACHE_HOME", xdg);
   restore("HOME", home);
+}
+
+// Run by test_second_run.sh (hidden from the default run): one start-up of a process against the
+// cache in $MUSCLE_EMG_CACHE, the default folder; prints whether it compiled.
+TEST_CASE("one run's load of the toy plugin from the default cache", "[.second-run]") {
+  CellKernelPluginInfo info;
+  CellKernelPluginOptions options;
+  options.name = "fitzhugh_nagumo";
+  const CellKernelTable& table =
+      load_cell_kernel_plugin(toy_source("fhn-run"), "fhn-run", PETSC_COMM_WORLD, options, &info);
+  REQUIRE(table.state_count == 2);
+  if (test::rank() == 0)
+    std::printf("plugin: compiled %s, library %s\n", info.compiled ? "yes" : "no", info.library.c_str());
 }
