@@ -97,7 +97,10 @@ std::string read_file(const fs::path& path) {
 
 /// An exclusive fcntl lock on a file, held for the object's life. fcntl locks (unlike flock)
 /// also hold across nodes on NFS; they are per process, which is what is needed here (one
-/// thread of each process compiles).
+/// thread of each process compiles), and die with it (a crashed compilation blocks nobody). On a
+/// file system without locks (ENOLCK, e.g. NFS without lockd) it goes on unlocked: then two
+/// processes may compile the same model at once, each into its own temporary file, and the
+/// rename keeps the library whole either way.
 class FileLock {
  public:
   explicit FileLock(const fs::path& path) {
@@ -109,6 +112,7 @@ class FileLock {
     lock.l_whence = SEEK_SET;
     while (::fcntl(fd_, F_SETLKW, &lock) != 0) {
       if (errno == EINTR) continue;
+      if (errno == ENOLCK || errno == EOPNOTSUPP) return;
       const int error = errno;
       ::close(fd_);
       throw RuntimeError("cannot lock " + path.string() + ": " + std::strerror(error));
@@ -218,6 +222,7 @@ BuildResult find_or_compile(const std::string& source_text, const PluginPaths& p
   BuildResult result;
   result.library = paths.library.string();
   result.source = paths.source.string();
+  fs::path temporary;
   try {
     if (fs::exists(paths.library)) {  // renamed into place whole: existing means complete
       result.ok = true;
@@ -243,7 +248,7 @@ BuildResult find_or_compile(const std::string& source_text, const PluginPaths& p
     for (const char* flag : config::compile_flags) compile.emplace_back(flag);
     compile.insert(compile.end(),
                    {"-I" + paths.include.string(), "-c", paths.source.string(), "-o", paths.object.string()});
-    const fs::path temporary = paths.folder / (paths.library.filename().string() + ".tmp." + host_and_pid());
+    temporary = paths.folder / (paths.library.filename().string() + ".tmp." + host_and_pid());
     std::vector<std::string> link = {compiler};
     for (const char* flag : config::link_flags) link.emplace_back(flag);
     link.insert(link.end(), {"-o", temporary.string(), paths.object.string()});
@@ -268,6 +273,8 @@ BuildResult find_or_compile(const std::string& source_text, const PluginPaths& p
   } catch (const std::exception& error) {
     result.ok = false;
     result.error = error.what();
+    std::error_code ignored;  // a failed link may leave a partial temporary file
+    if (!temporary.empty()) fs::remove(temporary, ignored);
   }
   return result;
 }
