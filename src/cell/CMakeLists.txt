@@ -54,7 +54,7 @@ function(muscle_emg_shipped_cell_model name file)
 endfunction()
 # hodgkin_huxley_1952: PMR's file with beta_n's sign corrected (the hand-written kernel's model,
 # see inputs/models/README.md); hodgkin_huxley_1952_pmr: PMR's file as published.
-muscle_emg_shipped_cell_model(hodgkin_huxley_1952 hodgkin_huxley_1952_corrected.cellml --stimulus membrane/i_Stim)
+muscle_emg_shipped_cell_model(hodgkin_huxley_1952 hodgkin_huxley_1952_muscle_emg.cellml --stimulus membrane/i_Stim)
 muscle_emg_shipped_cell_model(hodgkin_huxley_1952_pmr hodgkin_huxley_1952.cellml --stimulus membrane/i_Stim)
 muscle_emg_shipped_cell_model(shorten_2007 shorten_ocallaghan_davidson_soboleva_2007.cellml
   --stimulus wal_environment/I_HH --vm wal_environment/vS)

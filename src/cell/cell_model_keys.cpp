@@ -154,7 +154,12 @@ CellModel make_cell_model(const ScenarioView& s) {
   // The HH short names: for HH every one applies (its default is the model's); for another
   // model one that is given is an error, cell.capacitance aside.
   if (hh) {
-    parameters = hodgkin_huxley_parameter_array(HodgkinHuxleyParameters::from(s));
+    HodgkinHuxleyParameters::from(s);  // its checks (a rest state exists)
+    for (const ShortName& n : hh_short_names) {
+      const auto p = model.find_parameter(n.parameter);
+      MUSCLE_EMG_VERIFY(p.has_value(), std::string("hodgkin_huxley_1952 has no parameter ") + n.parameter);
+      parameters[static_cast<std::size_t>(*p)] = s.real(n.key);
+    }
   } else {
     for (const ShortName& n : hh_short_names) {
       if (std::string(n.key) == "cell.capacitance" || !s.given(n.key)) continue;
