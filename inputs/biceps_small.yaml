@@ -24,7 +24,7 @@ tissue:
     - {name: fat, thickness: 3 mm, elements: 1, conductivity: 0.4 mS/cm}
     - {name: skin, thickness: 1.5 mm, elements: 1, conductivity: 1 mS/cm}
 cell:
-  temperature: 6.3 degC
+  model: hodgkin_huxley_1952   # --set cell.model=shorten_2007 for skeletal muscle (docs/cell.md)
 fiber:
   conductivity: 3.828 mS/cm
   surface_to_volume: 500 1/cm

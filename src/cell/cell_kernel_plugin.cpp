@@ -242,6 +242,7 @@ BuildResult find_or_compile(const std::string& source_text, const PluginPaths& p
     const auto start = std::chrono::steady_clock::now();
     fs::create_directories(paths.include / "muscle_emg" / "cell");
     write_file(paths.include / "muscle_emg" / "cell" / "cell_kernel_abi.h", config::abi_header);
+    write_file(paths.include / "muscle_emg" / "cell" / "cell_kernel_math.hpp", config::math_header);
     write_file(paths.source, source_text);
     write_file(paths.log, "");
     std::vector<std::string> compile = {compiler};
@@ -388,6 +389,7 @@ std::string cell_kernel_plugin_key(const std::string& source_text, const std::st
   for (const char* flag : config::compile_flags) hash.add(flag);
   for (const char* flag : config::link_flags) hash.add(flag);
   hash.add(config::abi_header);
+  hash.add(config::math_header);
   return hash.hex();
 }
 

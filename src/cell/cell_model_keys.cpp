@@ -4,8 +4,13 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <mpi.h>
 #include <optional>
 
+#include "muscle_emg/cell/cell_kernel_plugin.hpp"
+#include "muscle_emg/cell/cellml_codegen.hpp"
 #include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
 #include "muscle_emg/cell/shipped_cell_kernels.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
@@ -80,7 +85,7 @@ void declare_cell_keys(ParameterRegistry& r) {
   r.string("cell.model", std::string(hodgkin_huxley),
            "The cell model at every fiber node: the name of a built-in model (" +
                joined(shipped_cell_kernel_names()) +
-               "; docs/cell.md), or a CellML file FILE.cellml (not yet supported in this build).");
+               "; docs/cell.md), or a CellML file FILE.cellml, generated and compiled into a cached plugin at start-up (docs/cell_plugin.md).");
   r.quantity_map("cell.parameters",
                  "The model's parameters by their CellML names, {component/variable: value}, e.g. "
                  "{sodium_channel/g_Na: 100 mS/cm^2}; a value's unit must fit the model's (a bare number is "
@@ -96,6 +101,10 @@ void declare_cell_keys(ParameterRegistry& r) {
       "How a cell's equations are integrated: heun (explicit, fiber.dt_0d; the fiber solver's) or cvode "
       "(SUNDIALS CVODE, BDF with a dense Newton solver, per cell, adaptive steps; the accurate reference, "
       "for --single-cell only).");
+  r.string("cell.plugin_cache", std::string(),
+           "Folder of the compiled plugins of cell.model: FILE.cellml (one per file content, generator and "
+           "compiler; docs/cell_plugin.md); empty: $MUSCLE_EMG_CACHE, else $XDG_CACHE_HOME/muscle-emg, else "
+           "~/.cache/muscle-emg.");
   r.real("cell.rtol", Dimension::none, 1e-8, Range::between(1e-14, 1e-2),
          "Relative tolerance of cell.integrator: cvode; 1e-14 (near double precision) to 1e-2.");
   r.real("cell.atol", Dimension::none, 1e-8, Range::between(1e-16, 1),
@@ -127,16 +136,29 @@ const CellKernelTable& cell_kernel_of(const ScenarioView& s) {
   const std::string model = s.string("cell.model");
   if (const CellKernelTable* k = shipped_cell_kernel(model)) return *k;
   const bool file = model.size() > 7 && model.compare(model.size() - 7, 7, ".cellml") == 0;
-  if (file) {
-    s.check_readable_file("cell.model");
-    s.fail("cell.model",
-           "'" + model +
-               "': running a CellML file is not yet supported in this build (it will be generated and "
-               "compiled into a plugin)",
-           "the name of a built-in model: " + joined(shipped_cell_kernel_names()));
-  }
-  s.fail("cell.model", "'" + model + "' is not a built-in cell model",
-         "one of: " + joined(shipped_cell_kernel_names()) + ", or a FILE.cellml");
+  if (!file)
+    s.fail("cell.model", "'" + model + "' is not a built-in cell model",
+           "one of: " + joined(shipped_cell_kernel_names()) + ", or a FILE.cellml");
+  s.check_readable_file("cell.model");
+  // A user's CellML file: generated (the reader's errors name the file and line) and compiled
+  // into a cached plugin by one rank per node, the others waiting (collective over
+  // PETSC_COMM_WORLD the first time). Later calls in the same process (the dry-run's figures,
+  // the summary) find the loaded kernel here: a plugin stays loaded for the whole process.
+  CodegenOptions options;
+  options.name = std::filesystem::path(model).stem().string();
+  options.vm = s.string("cell.vm");
+  options.stimulus = s.string("cell.stimulus_current");
+  static std::map<std::string, const CellKernelTable*> loaded;
+  const std::string hash = cellml_source_hash(model, options);
+  if (const auto found = loaded.find(hash); found != loaded.end()) return *found->second;
+  const std::string source = generate_cell_kernel_source(model, options);
+  CellKernelPluginOptions plugin;
+  plugin.name = options.name;
+  plugin.origin = model;
+  plugin.cache = s.string("cell.plugin_cache");
+  const CellKernelTable& kernel = load_cell_kernel_plugin(source, hash, MPI_COMM_WORLD, plugin);
+  loaded.emplace(hash, &kernel);
+  return kernel;
 }
 
 CellModel shipped_cell_model(const std::string& name) {
@@ -217,7 +239,7 @@ CellModel make_cell_model(const ScenarioView& s) {
       s.fail("cell.stimulus_current",
              "'" + name + "': the compiled kernel of " + std::string(kernel.name) +
                  " takes the stimulus in " + own +
-                 " (another variable needs the model generated again: with a FILE.cellml, not yet supported)",
+                 " (another variable needs the model generated again: give its CellML file, e.g. inputs/models/..., as cell.model)",
              own + ", or empty");
   }
   return CellModel(kernel, std::move(parameters), vm);
