@@ -16,7 +16,9 @@ add_library(muscle_emg_cellml STATIC
   sha256.cpp
   ${CMAKE_SOURCE_DIR}/src/util/error.cpp)
 target_include_directories(muscle_emg_cellml PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(muscle_emg_cellml PUBLIC LibXml2::LibXml2)
+# PRIVATE: no header of the project includes libxml2's, so its include path stays off every
+# other compile line (and ccache keeps hitting for the rest of the project).
+target_link_libraries(muscle_emg_cellml PRIVATE LibXml2::LibXml2)
 target_compile_options(muscle_emg_cellml PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
 add_executable(muscle-emg-cellml-codegen cellml_codegen_main.cpp)
 target_link_libraries(muscle-emg-cellml-codegen PRIVATE muscle_emg_cellml)
@@ -56,4 +58,5 @@ muscle_emg_shipped_cell_model(shorten_2007 shorten_ocallaghan_davidson_soboleva_
 muscle_emg_shipped_cell_model(shorten_2007_slow_twitch new_slow_TK_2014_12_08.cellml
   --stimulus wal_environment/I_HH --vm wal_environment/vS --output razumova/stress)
 file(CONFIGURE OUTPUT ${_generated}/shipped_cell_models.inc CONTENT "${_shipped_list}")
-target_include_directories(muscle_emg_core PRIVATE ${_generated})
+set_source_files_properties(shipped_cell_kernels.cpp TARGET_DIRECTORY muscle_emg_core
+  PROPERTIES INCLUDE_DIRECTORIES ${_generated})

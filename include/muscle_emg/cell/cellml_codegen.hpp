@@ -6,7 +6,8 @@
 ///   extern "C" const CellKernelTable* muscle_emg_cell_kernel(void);
 ///
 /// (the name is options.entry_point). The source needs only cell_kernel_abi.h,
-/// cell_kernel_math.hpp (include/muscle_emg/cell/) and the C++ standard library. Its hot part (heun_step, outputs) is meant to be compiled with
+/// cell_kernel_math.hpp (include/muscle_emg/cell/) and the C++ standard library. Its hot part (heun_step,
+/// outputs) is meant to be compiled with
 /// ${MUSCLE_EMG_KERNEL_FLAGS}; its reference part (rhs) carries `#pragma GCC optimize` guards
 /// that switch fast-math off for it, so one compile of the whole file keeps rhs at reference
 /// accuracy. Defining MUSCLE_EMG_CELL_PART_KERNEL or MUSCLE_EMG_CELL_PART_REFERENCE before the

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -203,6 +204,37 @@ TEST_CASE("explore the Heun steps of the shipped models", "[.explore]") {
                   heun.peak_time - reference.peak_time);
       if (ca >= 0 && complete) std::printf(" dCa %.3g", max_state_difference(heun, reference, ca));
       std::printf("\n");
+    }
+    // The Jacobian at the initial (rest) state by central differences, for an eigenvalue analysis
+    // (the stiffest mode bounds Heun's step: dt < 2 / |lambda| on the negative real axis).
+    if (const char* dir = std::getenv("MUSCLE_EMG_JACOBIAN_DIR")) {
+      const int n = k.state_count;
+      const std::vector<double> p(k.default_parameters, k.default_parameters + k.parameter_count);
+      std::FILE* f = std::fopen((std::string(dir) + "/" + c.name + ".txt").c_str(), "w");
+      std::vector<double> y(k.initial_states, k.initial_states + n), up(static_cast<std::size_t>(n)),
+          down(up);
+      for (int s = 0; s < n; ++s) std::fprintf(f, "%s%s", s ? " " : "# ", k.state_names[s]);
+      std::fprintf(f, "\n");
+      std::vector<std::vector<double>> columns;
+      for (int j = 0; j < n; ++j) {
+        const double h = 1e-6 * std::max(std::abs(y[static_cast<std::size_t>(j)]), 1e-3);
+        auto yp = y, ym = y;
+        yp[static_cast<std::size_t>(j)] += h;
+        ym[static_cast<std::size_t>(j)] -= h;
+        k.rhs(p.data(), 0.0, yp.data(), 0.0, up.data());
+        k.rhs(p.data(), 0.0, ym.data(), 0.0, down.data());
+        std::vector<double> column;
+        for (int i = 0; i < n; ++i)
+          column.push_back((up[static_cast<std::size_t>(i)] - down[static_cast<std::size_t>(i)]) / (2 * h));
+        columns.push_back(column);
+      }
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j)
+          std::fprintf(f, "%s%.17g", j ? " " : "",
+                       columns[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)]);
+        std::fprintf(f, "\n");
+      }
+      std::fclose(f);
     }
     // Steps that are not divisors of the sample interval: stability over 20 ms only.
     for (double dt : {0.00149, 0.0003, 0.00075}) {
