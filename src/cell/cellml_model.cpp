@@ -754,6 +754,22 @@ struct Reader {
         vars[v].kind = Kind::unused;
       }
     }
+    // An equation nothing needs that reads a variable without a value is dropped too (a loose
+    // end of the file, e.g. a diagnostic variable): it is never computed.
+    std::function<bool(const Expression&)> reads_unused = [&](const Expression& e) {
+      if (e.op == Op::variable && var(e.variable).kind == Kind::unused) return true;
+      return std::any_of(e.args.begin(), e.args.end(),
+                         [&](const ExpressionPtr& a) { return reads_unused(*a); });
+    };
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t v = 0; v < vars.size(); ++v)
+        if (vars[v].kind == Kind::algebraic && !needed[v] &&
+            reads_unused(*equations[static_cast<std::size_t>(equation_of[v])].expression)) {
+          vars[v].kind = Kind::unused;
+          changed = true;
+        }
+    }
     model.stimulus = stimulus;
     // The expressions: stimulus and time references replaced.
     std::function<ExpressionPtr(const ExpressionPtr&)> substitute =
