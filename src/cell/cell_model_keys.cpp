@@ -145,8 +145,9 @@ CellModel shipped_cell_model(const std::string& name) {
   return CellModel(*k);
 }
 
-CellModel make_cell_model(const ScenarioView& s) {
-  const CellKernelTable& kernel = cell_kernel_of(s);
+CellModel make_cell_model(const ScenarioView& s) { return make_cell_model(s, cell_kernel_of(s)); }
+
+CellModel make_cell_model(const ScenarioView& s, const CellKernelTable& kernel) {
   const CellModel model(kernel);
   const bool hh = kernel.name == std::string(hodgkin_huxley);
   std::vector<double> parameters = model.parameters();

@@ -41,6 +41,8 @@ const CellKernelTable& cell_kernel_of(const ScenarioView& scenario);
 /// The scenario's cell model: cell_kernel_of() with cell.parameters, the HH short keys,
 /// cell.capacitance and cell.vm applied (each checked, located).
 CellModel make_cell_model(const ScenarioView& scenario);
+/// The same for a given kernel (the scenario's cell.model is not consulted).
+CellModel make_cell_model(const ScenarioView& scenario, const CellKernelTable& kernel);
 
 /// A built-in model with its defaults (tests, benchmarks). Throws RuntimeError for an unknown name.
 CellModel shipped_cell_model(const std::string& name = "hodgkin_huxley_1952");

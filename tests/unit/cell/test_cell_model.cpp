@@ -192,6 +192,28 @@ TEST_CASE("cell keys: cell.parameters by CellML name with units, the HH short na
   CHECK(model_of("cell: {stimulus_current: i_Stim}\n").name() == "hodgkin_huxley_1952");
 }
 
+TEST_CASE("cell keys: another model refuses the HH short names and a Cm it does not have", "[cell]") {
+  static const ParameterRegistry registry = cell_registry();
+  auto error = [&](const std::string& yaml) -> std::string {
+    try {
+      make_cell_model(Scenario::from_text(yaml, "t.yaml", {}, registry), toy);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  CHECK(make_cell_model(Scenario::from_text("{}", "t.yaml", {}, registry), toy).name() == "toy");
+  CHECK_THAT(error("cell:\n  temperature: 30\n"),
+             Catch::StartsWith("t.yaml:2:16: cell.temperature: a parameter of the hodgkin_huxley_1952 model; "
+                               "cell.model is toy (expected cell.parameters:"));
+  CHECK_THAT(error("cell: {g_na: 30}\n"),
+             Catch::Contains("cell.g_na: a parameter of the hodgkin_huxley_1952"));
+  CHECK_THAT(error("cell: {capacitance: 2}\n"),
+             Catch::Contains("the model toy has no capacitance parameter"));
+  CHECK_THAT(error("cell: {parameters: {cell/g: 1}}\n"), Catch::Contains("unknown parameter"));
+  CHECK(make_cell_model(Scenario::from_text("cell: {vm: w}\n", "t.yaml", {}, registry), toy).vm_state() == 1);
+}
+
 TEST_CASE("cell keys: output states by role, name and 'all'", "[cell]") {
   static const ParameterRegistry registry = cell_registry();
   const CellModel hh = shipped_cell_model();
