@@ -242,14 +242,6 @@ Simulation::Simulation(const CommandLine& command_line, MPI_Comm comm)
       electrode_parameters_(ElectrodeParameters::from(scenario_)),
       motor_parameters_(MotorUnitParameters::from(scenario_)) {
   check_run_lengths(scenario_);
-  if (fiber_parameters_.integrator.kind == CellIntegratorParameters::Kind::cvode &&
-      !command_line.single_cell) {
-    scenario_.fail(
-        "cell.integrator",
-        "cvode integrates one cell (muscle-emg SCENARIO --single-cell); the fiber solver steps its cells "
-        "by Heun",
-        "heun for a fiber run, or --single-cell");
-  }
   fiber_stride_ = FiberOutputStride::from(scenario_, mesh_parameters_);  // checked before any output
   MPI_Comm_size(comm, &ranks_);
   MPI_Comm_rank(comm, &rank_);
@@ -512,7 +504,7 @@ void Simulation::build_fibers() {
   stimulation_->schedule(fiber_parameters_.stimuli);
   fibers_ = std::make_unique<OperatorSplitting>(mesh_->fiber_dm(), fiber_parameters_.cell,
                                                 fiber_parameters_.diffusion, fiber_parameters_.splitting,
-                                                *stimulation_, timer_.get());
+                                                *stimulation_, timer_.get(), fiber_parameters_.integrator);
   if (motor_units_) motor_stimulation_ = std::make_unique<MotorUnitStimulation>(*motor_units_, *stimulation_);
   const long probe_samples = restart_dir_.empty() ? -1 : checkpoint_.at("outputs").at("probes").get<long>();
   probes_ = std::make_unique<FiberProbes>(fiber_parameters_.probes, fiber_parameters_.cell, mesh_->fiber_dm(),

@@ -3,6 +3,7 @@
 target_sources(muscle_emg_core PRIVATE
   cell_model.cpp
   cell_model_keys.cpp
+  cvode_cell_integrator.cpp
   hodgkin_huxley_1952.cpp
   hodgkin_huxley_1952_kernel.cpp
   hodgkin_huxley_1952_reference.cpp

@@ -93,9 +93,9 @@ void declare_cell_keys(ParameterRegistry& r) {
       "model's (e.g. membrane/i_Stim of hodgkin_huxley_1952).");
   r.choice(
       "cell.integrator", {"heun", "cvode"}, "heun",
-      "How a cell's equations are integrated: heun (explicit, fiber.dt_0d; the fiber solver's) or cvode "
-      "(SUNDIALS CVODE, BDF with a dense Newton solver, per cell, adaptive steps; the accurate reference, "
-      "for --single-cell only).");
+      "How a cell's equations are integrated: heun (explicit, fiber.dt_0d; the default) or cvode (SUNDIALS "
+      "CVODE, BDF with a dense Newton solver, per cell, restarted every fiber.dt_0d with adaptive steps "
+      "inside: the accurate reference for --single-cell and small fiber runs, far dearer than heun).");
   r.real("cell.rtol", Dimension::none, 1e-8, Range::between(1e-14, 1e-2),
          "Relative tolerance of cell.integrator: cvode; 1e-14 (near double precision) to 1e-2.");
   r.real("cell.atol", Dimension::none, 1e-8, Range::between(1e-16, 1),

@@ -82,7 +82,7 @@ std::array<long, 2> SplittingParameters::substeps() const {
 OperatorSplitting::OperatorSplitting(DM fiber_dm, const CellModel& cell,
                                      const MonodomainParameters& diffusion,
                                      const SplittingParameters& splitting, Stimulation& stimulation,
-                                     PhaseTimer* timer)
+                                     PhaseTimer* timer, const CellIntegratorParameters& integrator)
     : dm_(fiber_dm),
       cell_(cell),
       splitting_(splitting),
@@ -90,6 +90,8 @@ OperatorSplitting::OperatorSplitting(DM fiber_dm, const CellModel& cell,
       stimulation_(stimulation),
       timer_(timer),
       substeps_(splitting.substeps()) {
+  if (integrator.kind == CellIntegratorParameters::Kind::cvode)
+    cvode_ = std::make_unique<CvodeCellIntegrator>(cell_, integrator.rtol, integrator.atol);
   const std::vector<double>& rest = cell_.initial_state();
   states_.resize(rest.size());
   for (std::size_t s = 0; s < rest.size(); ++s) {
@@ -147,8 +149,12 @@ void OperatorSplitting::react(double t0, long substeps) {
   for (long s = 0; s < substeps; ++s) {
     const double ta = t0 + static_cast<double>(s) * dt, tb = ta + dt;
     const bool current = stimulation_.current(ta, tb, stimulus_current_.data());
-    cell_.heun_step(ta, dt, static_cast<std::size_t>(nodes_), states.data(),
-                    current ? stimulus_current_.data() : nullptr);
+    const double* i_stim = current ? stimulus_current_.data() : nullptr;
+    if (cvode_) {
+      cvode_->advance(ta, tb, static_cast<std::size_t>(nodes_), states.data(), i_stim);
+    } else {
+      cell_.heun_step(ta, dt, static_cast<std::size_t>(nodes_), states.data(), i_stim);
+    }
     stimulation_.clamp(ta, tb, vm);
   }
   for (std::size_t i = 0; i < states_.size(); ++i) MUSCLE_EMG_PETSC(VecRestoreArray(states_[i], &states[i]));

@@ -15,8 +15,8 @@
 ///   e_na_offset, e_k_offset, e_l_offset
 ///                           the Hodgkin-Huxley model's parameters by their short names (as before
 ///                           cell.model existed); refused, located, for other models
-///   cell.integrator         heun (the fibers' and the default) or cvode (SUNDIALS BDF, one cell:
-///                           --single-cell); cell.rtol, cell.atol its tolerances
+///   cell.integrator         heun (the default) or cvode (SUNDIALS BDF per cell: --single-cell and
+///                           small fiber runs); cell.rtol, cell.atol its tolerances
 ///
 /// All functions are serial and throw located InputErrors for bad input.
 

@@ -38,6 +38,8 @@
 #include <vector>
 
 #include "muscle_emg/cell/cell_model.hpp"
+#include "muscle_emg/cell/cell_model_keys.hpp"
+#include "muscle_emg/cell/cvode_cell_integrator.hpp"
 #include "muscle_emg/fiber/monodomain_1d.hpp"
 #include "muscle_emg/fiber/stimulation.hpp"
 #include "muscle_emg/util/petsc.hpp"
@@ -88,10 +90,11 @@ class OperatorSplitting {
  public:
   /// Collective. `fiber_dm` (see Monodomain1D) and `stimulation` must outlive this object. All
   /// nodes start at the cell's rest state, time 0. `timer` (may be nullptr) receives the phases
-  /// "0D" and "1D".
+  /// "0D" and "1D". `integrator`: the model's Heun kernel (default) or CVODE per cell over each
+  /// 0D step (cell.integrator: cvode; accurate, and some 1000 times dearer: small runs only).
   OperatorSplitting(DM fiber_dm, const CellModel& cell, const MonodomainParameters& diffusion,
                     const SplittingParameters& splitting, Stimulation& stimulation,
-                    PhaseTimer* timer = nullptr);
+                    PhaseTimer* timer = nullptr, const CellIntegratorParameters& integrator = {});
 
   /// Collective. One splitting step from time() to time() + dt_splitting.
   void step();
@@ -138,6 +141,7 @@ class OperatorSplitting {
 
   DM dm_;
   CellModel cell_;
+  std::unique_ptr<CvodeCellIntegrator> cvode_;  // cell.integrator: cvode, else null
   SplittingParameters splitting_;
   Monodomain1D diffusion_;
   Stimulation& stimulation_;

@@ -1,5 +1,5 @@
 # The cell model as a parameter, end to end: --single-cell (Heun against CVODE on the same rhs,
-# the CSV and its plot), output.states and probe states, the checkpoint's states by name and its
+# the CSV and its plot; CVODE cells on a small fiber), output.states and probe states, the checkpoint's states by name and its
 # cell-model record (a restart with another model is refused), cell.* input errors.
 add_test(NAME system:cell_single_cell COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_single_cell.sh
          $<TARGET_FILE:muscle-emg> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/single)

@@ -34,9 +34,10 @@ check_error() {  # NAME EXPECTED ARGS...
   status=$?
   if [ $status -ne 2 ] || [[ "$out" != *"$expected"* ]]; then fail "$name: exit $status: $out"; else echo "ok   $name"; fi
 }
-check_error "cvode in a fiber run" "error: --set:1:17: cell.integrator: cvode integrates one cell" \
-  --set cell.integrator=cvode --output fibers
-[ ! -e fibers ] || fail "the refused fiber run wrote fibers/"
+# CVODE cells on a small fiber run.
+"$bin" cell.yaml --set cell.integrator=cvode --set simulation.end_time=1 --set fibers.count_x=1 \
+  --set fibers.count_y=1 --set fibers.elements=30 --set output.volume=false --output fibers > fibers.log 2>&1 &&
+  [ -s fibers/fibers.h5 ] && echo "ok   cvode cells on a fiber" || fail "cvode fiber run: $(tail -3 fibers.log)"
 check_error "unknown model" "cell.model: 'shorten' is not a built-in cell model (expected one of: hodgkin_huxley_1952" \
   --set cell.model=shorten --single-cell --output bad
 echo '<model/>' > mine.cellml
