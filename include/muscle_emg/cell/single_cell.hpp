@@ -7,7 +7,8 @@
 ///
 /// Heun treats the stimulus as the fiber solver's 0D part does (Stimulation): a current pulse
 /// enters each step as its mean over the step; a clamp sets Vm after every step it overlaps.
-/// CVODE restarts at the pulse's edges; during a clamp Vm is held (dVm/dt = 0 at the clamp value).
+/// CVODE (CvodeCellIntegrator) restarts at every sample and at the pulse's edges; during a clamp Vm
+/// is set to the clamp value at each interval's ends, as Heun's steps do.
 /// Serial, no MPI.
 
 #include <vector>
