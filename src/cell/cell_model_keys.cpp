@@ -152,10 +152,20 @@ CellModel make_cell_model(const ScenarioView& s, const CellKernelTable& kernel) 
   const bool hh = kernel.name == std::string(hodgkin_huxley);
   std::vector<double> parameters = model.parameters();
   std::vector<bool> set_by(parameters.size(), false);
-  // The HH short names: for HH every one applies (its default is the model's); for another
-  // model one that is given is an error, cell.capacitance aside.
+  // The HH short names, by the parameter each names (so that any kernel of this name, the
+  // hand-written one or one generated from the CellML file, takes them): for HH every one the
+  // kernel has applies (its default is the model's; one given that the kernel lacks is an error);
+  // for another model one that is given is an error, cell.capacitance aside.
   if (hh) {
-    parameters = hodgkin_huxley_parameter_array(HodgkinHuxleyParameters::from(s));
+    if (&kernel == &hodgkin_huxley_1952_kernel()) HodgkinHuxleyParameters::from(s);  // its rest-state check
+    for (const ShortName& n : hh_short_names) {
+      if (const auto p = model.find_parameter(n.parameter)) {
+        parameters[static_cast<std::size_t>(*p)] = s.real(n.key);
+      } else if (s.given(n.key)) {
+        s.fail(n.key, fmt::format("this {} kernel has no parameter {}", kernel.name, n.parameter),
+               "cell.parameters with its names (docs/cell.md)");
+      }
+    }
   } else {
     for (const ShortName& n : hh_short_names) {
       if (std::string(n.key) == "cell.capacitance" || !s.given(n.key)) continue;
