@@ -98,9 +98,9 @@ void declare_cell_keys(ParameterRegistry& r) {
       "model's (e.g. membrane/i_Stim of hodgkin_huxley_1952).");
   r.choice(
       "cell.integrator", {"heun", "cvode"}, "heun",
-      "How a cell's equations are integrated: heun (explicit, fiber.dt_0d; the fiber solver's) or cvode "
-      "(SUNDIALS CVODE, BDF with a dense Newton solver, per cell, adaptive steps; the accurate reference, "
-      "for --single-cell only).");
+      "How a cell's equations are integrated: heun (explicit, fiber.dt_0d; the default) or cvode (SUNDIALS "
+      "CVODE, BDF with a dense Newton solver, per cell, restarted every fiber.dt_0d with adaptive steps "
+      "inside: the accurate reference for --single-cell and small fiber runs, far dearer than heun).");
   r.string("cell.plugin_cache", std::string(),
            "Folder of the compiled plugins of cell.model: FILE.cellml (one per file content, generator and "
            "compiler; docs/cell_plugin.md); empty: $MUSCLE_EMG_CACHE, else $XDG_CACHE_HOME/muscle-emg, else "
@@ -167,20 +167,26 @@ CellModel shipped_cell_model(const std::string& name) {
   return CellModel(*k);
 }
 
-CellModel make_cell_model(const ScenarioView& s) {
-  const CellKernelTable& kernel = cell_kernel_of(s);
+CellModel make_cell_model(const ScenarioView& s) { return make_cell_model(s, cell_kernel_of(s)); }
+
+CellModel make_cell_model(const ScenarioView& s, const CellKernelTable& kernel) {
   const CellModel model(kernel);
   const bool hh = kernel.name == std::string(hodgkin_huxley);
   std::vector<double> parameters = model.parameters();
   std::vector<bool> set_by(parameters.size(), false);
-  // The HH short names: for HH every one applies (its default is the model's); for another
-  // model one that is given is an error, cell.capacitance aside.
+  // The HH short names, by the parameter each names (so that any kernel of this name, the
+  // hand-written one or one generated from the CellML file, takes them): for HH every one the
+  // kernel has applies (its default is the model's; one given that the kernel lacks is an error);
+  // for another model one that is given is an error, cell.capacitance aside.
   if (hh) {
     HodgkinHuxleyParameters::from(s);  // its checks (a rest state exists)
     for (const ShortName& n : hh_short_names) {
-      const auto p = model.find_parameter(n.parameter);
-      MUSCLE_EMG_VERIFY(p.has_value(), std::string("hodgkin_huxley_1952 has no parameter ") + n.parameter);
-      parameters[static_cast<std::size_t>(*p)] = s.real(n.key);
+      if (const auto p = model.find_parameter(n.parameter)) {
+        parameters[static_cast<std::size_t>(*p)] = s.real(n.key);
+      } else if (s.given(n.key)) {
+        s.fail(n.key, fmt::format("this {} kernel has no parameter {}", kernel.name, n.parameter),
+               "cell.parameters with its names (docs/cell.md)");
+      }
     }
   } else {
     for (const ShortName& n : hh_short_names) {

@@ -15,8 +15,8 @@
 ///   e_na_offset, e_k_offset, e_l_offset
 ///                           the Hodgkin-Huxley model's parameters by their short names (as before
 ///                           cell.model existed); refused, located, for other models
-///   cell.integrator         heun (the fibers' and the default) or cvode (SUNDIALS BDF, one cell:
-///                           --single-cell); cell.rtol, cell.atol its tolerances
+///   cell.integrator         heun (the default) or cvode (SUNDIALS BDF per cell: --single-cell and
+///                           small fiber runs); cell.rtol, cell.atol its tolerances
 ///
 /// All functions are serial and throw located InputErrors for bad input.
 
@@ -41,6 +41,8 @@ const CellKernelTable& cell_kernel_of(const ScenarioView& scenario);
 /// The scenario's cell model: cell_kernel_of() with cell.parameters, the HH short keys,
 /// cell.capacitance and cell.vm applied (each checked, located).
 CellModel make_cell_model(const ScenarioView& scenario);
+/// The same for a given kernel (the scenario's cell.model is not consulted).
+CellModel make_cell_model(const ScenarioView& scenario, const CellKernelTable& kernel);
 
 /// A built-in model with its defaults (tests, benchmarks). Throws RuntimeError for an unknown name.
 CellModel shipped_cell_model(const std::string& name = "hodgkin_huxley_1952");
