@@ -55,7 +55,7 @@ function(muscle_emg_shipped_cell_model name file)
   add_dependencies(muscle_emg_core muscle_emg_generate_${name})
   set(_shipped_list "${_shipped_list}MUSCLE_EMG_SHIPPED_CELL_MODEL(${name})\n" PARENT_SCOPE)
 endfunction()
-# hodgkin_huxley_1952: PMR's file with beta_n's sign corrected (the hand-written kernel's model,
+# hodgkin_huxley_1952: PMR's equations with beta_n's sign corrected, in the form of the former hand-written kernel (temperature factor, offsets;
 # see inputs/models/README.md); hodgkin_huxley_1952_pmr: PMR's file as published.
 muscle_emg_shipped_cell_model(hodgkin_huxley_1952 hodgkin_huxley_1952_muscle_emg.cellml --stimulus membrane/i_Stim)
 muscle_emg_shipped_cell_model(hodgkin_huxley_1952_pmr hodgkin_huxley_1952.cellml --stimulus membrane/i_Stim)

@@ -1,5 +1,6 @@
 // The hand-written Hodgkin-Huxley 1952 kernel (hodgkin_huxley_1952.cpp) behind the cell-kernel
-// ABI (cell_kernel_abi.h), so that the fiber solver, the checkpoint and the outputs see it as they
+// ABI (cell_kernel_abi.h), kept as the tests' independent reference of the generated kernel that
+// the runs use (it is not registered among the shipped models: shipped_cell_kernels.cpp), so that the fiber solver, the checkpoint and the outputs see it as they
 // will see a model generated from CellML: states and parameters by their CellML names
 // (hodgkin_huxley_1952.cellml), Vm and Cm by role. The temperature factor is this project's
 // extension (the CellML file has none): its three constants are parameters of this kernel, so the
@@ -12,6 +13,8 @@
 
 #include "muscle_emg/cell/cell_kernel_abi.h"
 #include "muscle_emg/cell/hodgkin_huxley_1952.hpp"
+#include "muscle_emg/cell/shipped_cell_kernels.hpp"
+#include "muscle_emg/util/error.hpp"
 
 namespace muscle_emg {
 
@@ -147,7 +150,19 @@ HodgkinHuxleyParameters hodgkin_huxley_parameters(const std::vector<double>& par
 }
 
 CellModel hodgkin_huxley_cell_model(const HodgkinHuxleyParameters& p) {
-  return CellModel(hodgkin_huxley_1952_kernel(), hodgkin_huxley_parameter_array(p));
+  // The shipped kernel (generated from inputs/models/hodgkin_huxley_1952_muscle_emg.cellml), its
+  // parameters set by name: the one HH the runs use. This table's names are that file's.
+  const CellKernelTable* shipped = shipped_cell_kernel("hodgkin_huxley_1952");
+  MUSCLE_EMG_VERIFY(shipped != nullptr, "hodgkin_huxley_1952 is not built in");
+  const CellModel model(*shipped);
+  std::vector<double> values = model.parameters();
+  const std::vector<double> mine = hodgkin_huxley_parameter_array(p);
+  for (int i = 0; i < parameter_count; ++i) {
+    const auto at = model.find_parameter(parameter_names[i]);
+    MUSCLE_EMG_VERIFY(at.has_value(), std::string("hodgkin_huxley_1952 has no parameter ") + parameter_names[i]);
+    values[static_cast<std::size_t>(*at)] = mine[static_cast<std::size_t>(i)];
+  }
+  return CellModel(*shipped, std::move(values));
 }
 
 const CellKernelTable& hodgkin_huxley_1952_kernel() {

@@ -147,7 +147,8 @@ const CellKernelTable& hodgkin_huxley_1952_kernel();
 /// The kernel's parameter array of `p` (in the table's order), and back.
 std::vector<double> hodgkin_huxley_parameter_array(const HodgkinHuxleyParameters& p);
 HodgkinHuxleyParameters hodgkin_huxley_parameters(const std::vector<double>& parameters);
-/// The CellModel of this kernel with the constants `p`.
+/// The CellModel of the shipped hodgkin_huxley_1952 (the kernel generated from its CellML file,
+/// which the runs use) with the constants `p`, set by parameter name.
 CellModel hodgkin_huxley_cell_model(const HodgkinHuxleyParameters& p = {});
 
 }  // namespace muscle_emg

@@ -41,8 +41,38 @@ check_error() {  # NAME EXPECTED ARGS...
 check_error "unknown model" "cell.model: 'shorten' is not a built-in cell model (expected one of: hodgkin_huxley_1952" \
   --set cell.model=shorten --single-cell --output bad
 echo '<model/>' > mine.cellml
-check_error "a CellML file" "cell.model: 'mine.cellml': running a CellML file is not yet supported" \
+check_error "not a CellML file" "mine.cellml:1: model: not a CellML model" \
   --set cell.model=mine.cellml --single-cell --output bad
+# A user's own CellML file (PMR's HH as published, its g_Na lowered by the file, not a key): it
+# is generated and compiled into a plugin in the cache on the first run, loaded from it on the
+# second (no compiler runs: the library is not rewritten), and equals the shipped
+# hodgkin_huxley_1952_pmr kernel (the same file, g_Na set by cell.parameters) within 1e-9 mV:
+# the plugin is one translation unit with the kernel flags, the shipped rhs is built without
+# them, so the rest state found by Newton may differ in its last bits.
+export MUSCLE_EMG_CACHE=$PWD/cache
+sed 's|initial_value="120" name="g_Na"|initial_value="100" name="g_Na"|' \
+  "$src/inputs/models/hodgkin_huxley_1952.cellml" > user_hh.cellml
+grep -q 'initial_value="100" name="g_Na"' user_hh.cellml || fail "user_hh.cellml: the edit did not apply"
+"$bin" cell.yaml --single-cell --output user1 --set cell.model=user_hh.cellml > user1.log 2>&1 ||
+  { cat user1.log; fail "user CellML file, first run"; }
+lib=$(find cache -name '*.so' | head -1)
+[ -n "$lib" ] || fail "no plugin in the cache"
+stamp=$(stat -c %Y.%s "$lib" 2>/dev/null)
+"$bin" cell.yaml --single-cell --output user2 --set cell.model=user_hh.cellml > user2.log 2>&1 ||
+  { cat user2.log; fail "user CellML file, second run"; }
+[ "$(stat -c %Y.%s "$lib" 2>/dev/null)" = "$stamp" ] || fail "the second run rebuilt the plugin"
+cmp -s user1/cell.csv user2/cell.csv || fail "the two runs of the user's file differ"
+"$bin" cell.yaml --single-cell --output pmr --set cell.model=hodgkin_huxley_1952_pmr \
+  --set "cell.parameters={sodium_channel/g_Na: 100 mS/cm^2}" > pmr.log 2>&1 || { cat pmr.log; fail "pmr run"; }
+/usr/bin/python3 - user1/cell.csv pmr/cell.csv <<'PY' || fail "user file != shipped pmr kernel with g_Na 100"
+import sys
+import numpy as np
+a, b = (np.genfromtxt(f, delimiter=",", skip_header=1) for f in sys.argv[1:3])
+d = np.max(np.abs(a[:, 1] - b[:, 1])) if a.shape == b.shape else np.inf
+print(f"user file vs shipped pmr kernel: {a.shape[0]} samples, max |dVm| {d:.3g} mV, peak {a[:, 1].max():.4f} mV")
+sys.exit(0 if d < 1e-9 and a[:, 1].max() > 0 else 1)
+PY
+[ $failures -eq 0 ] && echo "ok   a user's CellML file: compiled once, loaded from the cache, equal to the shipped kernel"
 check_error "unknown parameter" "cell.parameters.membrane/C: unknown parameter of the cell model (expected a parameter of hodgkin_huxley_1952; nearest: membrane/Cm" \
   --set "cell.parameters={membrane/C: 1}" --single-cell --output bad
 [ ! -e bad ] || fail "a refused run wrote bad/"

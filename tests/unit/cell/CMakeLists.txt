@@ -15,7 +15,7 @@ target_link_libraries(test_cell PRIVATE
 # reader) against the generated reference rhs, mid action potential.
 add_executable(cellml_rhs_dump cellml_rhs_dump.cpp)
 target_link_libraries(cellml_rhs_dump PRIVATE muscle_emg_core)
-foreach(_case "hodgkin_huxley_1952|hodgkin_huxley_1952_corrected|0.01"
+foreach(_case "hodgkin_huxley_1952|hodgkin_huxley_1952_muscle_emg|0.01"
               "hodgkin_huxley_1952_pmr|hodgkin_huxley_1952|0.01"
               "shorten_2007|shorten_ocallaghan_davidson_soboleva_2007|0.00025"
               "shorten_2007_slow_twitch|new_slow_TK_2014_12_08|0.0005")

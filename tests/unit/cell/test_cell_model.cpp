@@ -79,7 +79,7 @@ const CellKernelTable toy{MUSCLE_EMG_CELL_KERNEL_ABI,
 
 }  // namespace
 
-TEST_CASE("cell model: the HH kernel behind the ABI is HodgkinHuxley1952 bit for bit", "[cell]") {
+TEST_CASE("cell model: the shipped HH (generated from CellML) is HodgkinHuxley1952 to rounding", "[cell]") {
   const CellModel model = shipped_cell_model("hodgkin_huxley_1952");
   CHECK(shipped_cell_kernel("hodgkin_huxley_1952") == &model.kernel());
   CHECK(shipped_cell_kernel("shorten") == nullptr);
@@ -98,12 +98,14 @@ TEST_CASE("cell model: the HH kernel behind the ABI is HodgkinHuxley1952 bit for
   CHECK(model.field_name(1) == "m");
   CHECK(model.find_output_state("Vm") == 0);
   CHECK(model.find_output_state("n") == 3);
-  // The fibers start where they always have: the rest state of HodgkinHuxley1952, exactly.
+  // The fibers start where they always have: the rest state of HodgkinHuxley1952 (Newton on
+  // the generated rhs, the hand-written model's root to rounding).
   const HodgkinHuxley1952 hh{HodgkinHuxleyParameters{}};
   const auto rest = hh.rest_state();
   for (int s = 0; s < 4; ++s)
-    CHECK(model.initial_state()[static_cast<std::size_t>(s)] == rest[static_cast<std::size_t>(s)]);
-  CHECK(model.firing_threshold() == rest[0] + 50.0);
+    CHECK(model.initial_state()[static_cast<std::size_t>(s)] ==
+          Approx(rest[static_cast<std::size_t>(s)]).epsilon(1e-12).margin(1e-13));
+  CHECK(model.firing_threshold() == Approx(rest[0] + 50.0).epsilon(1e-12));
   // A warmer cell rests elsewhere: Newton on the full rhs finds HodgkinHuxley1952's root.
   HodgkinHuxleyParameters warm;
   warm.temperature = 20.0;
@@ -125,14 +127,15 @@ TEST_CASE("cell model: the HH kernel behind the ABI is HodgkinHuxley1952 bit for
     double* states[4] = {a[0].data(), a[1].data(), a[2].data(), a[3].data()};
     warm_model.heun_step(0.0, 0.002, n, states, i);
     HodgkinHuxley1952(warm).heun_step(0.002, n, b[0].data(), b[1].data(), b[2].data(), b[3].data(), i);
-    for (int s = 0; s < 4; ++s) CHECK(a[s] == b[s]);
+    for (int s = 0; s < 4; ++s)
+      for (std::size_t c = 0; c < n; ++c) CHECK(a[s][c] == Approx(b[s][c]).epsilon(1e-12).margin(1e-14));
   }
   double d1[4], d2[4];
   warm_model.rhs(0.0, a[0].data(), 5.0, d1);  // y of cell 0 is not contiguous: one cell's copy
   const double y[4] = {a[0][3], a[1][3], a[2][3], a[3][3]};
   warm_model.rhs(0.0, y, 5.0, d1);
   HodgkinHuxley1952(warm).rhs(y, 5.0, d2);
-  for (int s = 0; s < 4; ++s) CHECK(d1[s] == d2[s]);
+  for (int s = 0; s < 4; ++s) CHECK(d1[s] == Approx(d2[s]).epsilon(1e-12).margin(1e-12));
 }
 
 TEST_CASE("cell model: a kernel without temperature or Cm, with a conserved state", "[cell]") {
@@ -180,8 +183,8 @@ TEST_CASE("cell keys: cell.parameters by CellML name with units, the HH short na
              Catch::Contains("milliS_per_cm2"));
   CHECK_THAT(error_of("cell:\n  g_na: 100\n  parameters: {sodium_channel/g_Na: 90}\n"),
              Catch::Contains("set twice: also by cell.g_na"));
-  CHECK_THAT(error_of("cell: {model: shorten_2007}\n"),
-             Catch::StartsWith("c.yaml:1:15: cell.model: 'shorten_2007' is not a built-in cell model") &&
+  CHECK_THAT(error_of("cell: {model: shorten_2006}\n"),
+             Catch::StartsWith("c.yaml:1:15: cell.model: 'shorten_2006' is not a built-in cell model") &&
                  Catch::Contains("hodgkin_huxley_1952"));
   CHECK_THAT(error_of("cell: {model: " MUSCLE_EMG_SOURCE_DIR "/tests/unit/cell/missing.cellml}\n"),
              Catch::Contains("cannot read"));

@@ -80,7 +80,8 @@ TEST_CASE("the shipped cell models are listed and their tables are complete", "[
   CHECK(hh.initial_states[hh.vm_state] == -75.0);
   REQUIRE(hh.capacitance_parameter >= 0);
   CHECK(std::string(hh.parameter_names[hh.capacitance_parameter]) == "membrane/Cm");
-  CHECK(hh.temperature_parameter == -1);
+  REQUIRE(hh.temperature_parameter >= 0);
+  CHECK(std::string(hh.parameter_names[hh.temperature_parameter]) == "temperature/T");
   CHECK(std::string(hh.stimulus_variable) == "membrane/i_Stim");
   CHECK(std::string(hh.source_hash).size() == 64);
   const CellKernelTable& fast = shipped("shorten_2007");
