@@ -18,10 +18,11 @@ files=("$src"/inputs/paper/row*.yaml)
 [ "${#files[@]}" -eq 10 ] || { echo "expected 10 scenarios in inputs/paper, found ${#files[@]}"; exit 1; }
 while read -r fibers ranks decomposition; do
   file=$(ls "$src"/inputs/paper/row*_$((fibers * fibers))_fibers.yaml)
-  start=$(date +%s.%N)
+  start=${EPOCHREALTIME//[!0-9]/}
   # A hang guard only (no timing assertion): the dry-run plans 27,744 ranks in well under a second.
   out=$(cd "$src" && timeout 120 "$bin" "$file" --dry-run --ranks "$ranks")
-  seconds=$(echo "$(date +%s.%N) - $start" | bc)
+  us=$((${EPOCHREALTIME//[!0-9]/} - start))  # bash's clock in microseconds: no bc (not in a bare Debian)
+  seconds=$(printf '%d.%03d' $((us / 1000000)) $((us / 1000 % 1000)))
   want="decomposition ${decomposition//x/ x } "
   grep -q "^$want" <<<"$out" || { echo "$file on $ranks ranks: expected '$want'"; echo "$out"; exit 1; }
   grep -q "^fibers *$fibers x $fibers = $((fibers * fibers)) fibers of 1480 nodes" <<<"$out" ||
