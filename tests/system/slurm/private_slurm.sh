@@ -75,7 +75,8 @@ chmod 700 "$dir/munge"
 dirs=$dir
 while [ "$dirs" != / ]; do
   dirs=$(dirname "$dirs")
-  [ -x "$dirs" ] && [ "$(stat -c %A "$dirs" | cut -c10)" != - ] || skip "munged needs a+x on $dirs"
+  # Not a skip: the caller chose DIR (test_slurm.sh: under /tmp), a skip would hide the test.
+  [ -x "$dirs" ] && [ "$(stat -c %A "$dirs" | cut -c10)" != - ] || fail "munged needs a+x on $dirs (put DIR elsewhere)"
 done
 
 if [ -n "${MUSCLE_EMG_SLURM_PORTS:-}" ]; then

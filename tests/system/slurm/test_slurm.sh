@@ -10,8 +10,13 @@ bin=$1 src=$2 work=$3
 here=$src/tests/system/slurm
 python=/usr/bin/python3
 rm -rf "$work" && mkdir -p "$work/elsewhere"
-cluster=$work/cluster
-cleanup() { "$here/private_slurm.sh" stop "$cluster"; }
+# The private SLURM lives in its own 0755 folder under /tmp, not in the build tree: munged needs
+# a+x on every folder above its socket, which a clone inside a 0700 folder (mktemp -d, /root)
+# does not give. /tmp, not $TMPDIR, which may be a private 0700 folder too.
+base=$(mktemp -d -p /tmp muscle-emg-slurm.XXXXXX)
+chmod 755 "$base"
+cluster=$base/cluster
+cleanup() { "$here/private_slurm.sh" stop "$cluster"; rm -rf "$base"; }
 trap cleanup EXIT
 status=0
 "$here/private_slurm.sh" start "$cluster" || status=$?
