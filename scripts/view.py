@@ -8,7 +8,7 @@ travelling (or --time), colour ranges over the whole run; saves PNGs and a ParaV
 Writes RUN_DIR/view.png (or --output), RUN_DIR/view.pvsm (open the same view in the GUI:
 paraview --state=RUN_DIR/view.pvsm) and with --animate a PNG per output step in FRAMES_DIR
 (default RUN_DIR/frames). Runs itself under `xvfb-run pvbatch` when there is no display
-(apt-get install --no-install-recommends paraview python3-paraview xvfb). The pipeline is
+(apt-get install --no-install-recommends paraview python3-paraview xvfb xauth). The pipeline is
 build() below; scripts/view_state.py builds the same in the ParaView GUI.
 """
 import argparse
@@ -188,9 +188,9 @@ def main():
             parser.error(f"{args.run}: no {name} (is it a muscle-emg output directory?)")
     if not os.environ.get("DISPLAY") and not os.environ.get("MUSCLE_EMG_VIEW_XVFB"):
         # ParaView renders through X here (no EGL/OSMesa): a private X server for this call.
-        for tool in ("xvfb-run", "pvbatch"):
+        for tool in ("xvfb-run", "xauth", "pvbatch"):
             if not shutil.which(tool):
-                sys.exit(f"view.py: {tool} not found: apt-get install --no-install-recommends paraview python3-paraview xvfb")
+                sys.exit(f"view.py: {tool} not found: apt-get install --no-install-recommends paraview python3-paraview xvfb xauth")
         env = dict(os.environ, MUSCLE_EMG_VIEW_XVFB="1")
         screen = f"-screen 0 {args.size[0]}x{args.size[1]}x24"
         # -a from a random server number: sessions that all start at :99 race for it.
