@@ -27,25 +27,25 @@ extern "C" {
 #define MUSCLE_EMG_CELL_KERNEL_ABI 1
 
 typedef struct CellKernelTable {
-  int abi_version;          /* MUSCLE_EMG_CELL_KERNEL_ABI */
-  const char* name;         /* e.g. "hodgkin_huxley_1952" (file stem of the CellML file) */
-  const char* source_hash;  /* hex SHA-256 of the CellML file's bytes and the generator options */
+  int abi_version;         /* MUSCLE_EMG_CELL_KERNEL_ABI */
+  const char* name;        /* e.g. "hodgkin_huxley_1952" (file stem of the CellML file) */
+  const char* source_hash; /* hex SHA-256 of the CellML file's bytes and the generator options */
 
   int state_count;
-  const char* const* state_names;   /* CellML "component/variable", state_count entries */
-  const char* const* state_units;   /* CellML units names as written in the file */
-  const double* initial_states;     /* the file's initial values, converted */
+  const char* const* state_names; /* CellML "component/variable", state_count entries */
+  const char* const* state_units; /* CellML units names as written in the file */
+  const double* initial_states;   /* the file's initial values, converted */
 
   /* Parameters: the CellML constants (variables with an initial value that are not states),
    * in a fixed order; the kernels read them from an array of parameter_count doubles. */
   int parameter_count;
-  const char* const* parameter_names;  /* "component/variable" */
-  const char* const* parameter_units;  /* CellML units names */
-  const double* default_parameters;    /* the file's values */
+  const char* const* parameter_names; /* "component/variable" */
+  const char* const* parameter_units; /* CellML units names */
+  const double* default_parameters;   /* the file's values */
 
-  int vm_state;               /* index of the membrane potential among the states */
-  int capacitance_parameter;  /* index of Cm among the parameters, -1 when the model has none */
-  int temperature_parameter;  /* index of a temperature parameter, -1 when none (no heat block) */
+  int vm_state;              /* index of the membrane potential among the states */
+  int capacitance_parameter; /* index of Cm among the parameters, -1 when the model has none */
+  int temperature_parameter; /* index of a temperature parameter, -1 when none (no heat block) */
   /* The model's own stimulus variable ("component/variable") that the project's stimulus
    * protocol replaces: the kernels take i_stim per cell in its place. */
   const char* stimulus_variable;
