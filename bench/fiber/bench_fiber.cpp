@@ -9,6 +9,11 @@
 //   bench_fiber run DT0 DT1 DTS MS   wall seconds per simulated ms on 10 fibers x 1481 nodes
 //   mpirun -n P bench_fiber split    the 1D CN step on 10 fibers x 1481 nodes split along z over
 //                                    P ranks (thomas: partition method; petsc_cg), per step
+//   bench_fiber reduced              the partition method's reduced system alone, one rank's share of
+//                                    row 10 (16 x 16 fibers of 1481 nodes, CN 1 us) at pz = 2, 6,
+//                                    12, 24: the O(pz) block LU (PartitionReducedSystem) against the
+//                                    dense LU of 2 pz unknowns it replaced (tests/unit/fiber/
+//                                    partition_reference.hpp), same right-hand sides, side by side
 // Steps in ms. Model defaults: Am 500 1/cm, Cm 1, sigma_eff 3.828 mS/cm, 6.3 degC, h 100 um.
 #include <petscsys.h>
 
@@ -20,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "../../tests/unit/fiber/partition_reference.hpp"
 #include "../../tests/unit/fiber/stimulated_fibers.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
 #include "scalar_baseline.hpp"
@@ -193,6 +199,52 @@ void performance() {
               f.solver->bytes_per_node(), f.solver->bytes_per_node() / 4);
 }
 
+// Per call: copy the reduced right-hand side (as the step assembles it) and solve in place.
+void reduced_system() {
+  constexpr std::ptrdiff_t F = 16 * 16;
+  const double dt = 0.001, c = 3.828 / 500.0;
+  std::printf(
+      "reduced system of the partition method, %td fibers of %ld nodes (row 10's per rank), CN %g ms\n", F,
+      long(nodes), dt);
+  std::printf("%4s %14s %14s %8s %16s %16s %12s\n", "pz", "dense [us]", "O(pz) [us]", "ratio",
+              "dense us/pz^2", "O(pz) us/(pz-1)", "dense bytes");
+  for (int pz : {2, 6, 12, 24}) {
+    std::vector<test::TridiagonalFiber> all;
+    std::vector<std::vector<double>> b;
+    for (std::ptrdiff_t f = 0; f < F; ++f) {
+      all.emplace_back(std::vector<double>(nodes - 1, h * (1.0 + 0.001 * static_cast<double>(f))), dt * c,
+                       0.5, false);
+      std::vector<double> rhs(nodes);
+      for (PetscInt i = 0; i < nodes; ++i)
+        rhs[i] = -75.0 + 100.0 * std::exp(-1e-4 * (i - 5.0 * f) * (i - 5.0 * f));
+      b.push_back(rhs);
+    }
+    std::vector<std::size_t> first;  // the DMDA's split: the first nodes % pz ranks get one more
+    for (int r = 0; r <= pz; ++r)
+      first.push_back(static_cast<std::size_t>(r * (nodes / pz) + std::min<PetscInt>(r, nodes % pz)));
+    const test::SplitFibers split(std::move(all), first, std::move(b));
+    std::vector<double> ends(split.rhs.size()), dense_ends(split.rhs.size());
+    const PartitionReducedSystem reduced(pz, F, split.coefficients.data());
+    test::DenseReducedSystem dense(pz, F, split.coefficients.data());
+    const double t_new = seconds_per_call([&] {
+      std::copy(split.rhs.begin(), split.rhs.end(), ends.begin());
+      reduced.solve(ends.data());
+    });
+    const double t_dense = seconds_per_call([&] {
+      std::copy(split.rhs.begin(), split.rhs.end(), dense_ends.begin());
+      dense.solve(dense_ends.data());
+    });
+    double difference = 0, scale = 0;
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+      difference = std::max(difference, std::abs(ends[i] - dense_ends[i]));
+      scale = std::max(scale, std::abs(dense_ends[i]));
+    }
+    std::printf("%4d %14.2f %14.2f %7.1fx %16.4f %16.4f %12zu   (max rel. difference %.1e)\n", pz,
+                1e6 * t_dense, 1e6 * t_new, t_dense / t_new, 1e6 * t_dense / (pz * pz),
+                1e6 * t_new / (pz - 1), dense.factor_bytes(), difference / scale);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -212,6 +264,8 @@ int main(int argc, char** argv) {
       f.solver->advance_to(ms);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::printf("wall_per_ms %.6f\n", wall / f.solver->time());
+    } else if (mode == "reduced") {
+      reduced_system();
     } else if (mode == "split") {
       int ranks = 1, rank = 0;
       MPI_Comm_size(PETSC_COMM_WORLD, &ranks);

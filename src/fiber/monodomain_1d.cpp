@@ -274,10 +274,11 @@ void Monodomain1D::thomas_solve(double* x) const {
 // b_r = the rank's own part of B V, v_L, v_R the neighbours' old end values, x_L, x_R their new
 // ones. With y = A_r^-1 b_r, u = A_r^-1 e_1, w = A_r^-1 e_n (u, w computed once):
 //   x = y + (b_below v_L - a_below x_L) u + (b_above v_R - a_above x_R) w.
-// Its first and last entries give 2 equations per segment in the 2 pz new end values (one when the
-// segment is a single node): a small banded system per fiber, factored once, solved by every rank
-// of the column from one MPI_Allgather of {y_1, y_n, v_1, v_n} per fiber and rank: one collective
-// per step, the old end values (B's coupling across the cut) travel with it.
+// Its first and last entries give 2 equations per segment in the 2 pz new end values (identical
+// ones when the segment is a single node, whose two ends are one): PartitionReducedSystem, factored
+// once, O(pz) per fiber, solved by every rank of the column from one MPI_Allgather of {y_1, y_n, v_1, v_n}
+// per fiber and rank: one collective per step, the old end values (B's coupling across the cut) travel with
+// it.
 
 void Monodomain1D::setup_reduced_system() {
   const PetscInt F = fibers_, Z = slices_;
@@ -291,12 +292,9 @@ void Monodomain1D::setup_reduced_system() {
   thomas_solve(response_below_.data());
   thomas_solve(response_above_.data());
 
-  // Per rank of the column: its segment length and, per fiber, the end entries of u and w times
-  // the matrix couplings (the reduced matrix) and times the right-hand-side couplings.
+  // Per rank of the column and fiber: the end entries of u and w times the matrix couplings (the
+  // reduced matrix) and times the right-hand-side couplings.
   const int P = column_size_;
-  std::vector<int> lengths(P);
-  const int my_length = static_cast<int>(Z);
-  MPI_Allgather(&my_length, 1, MPI_INT, lengths.data(), 1, MPI_INT, column_);
   std::vector<double> ends(static_cast<std::size_t>(8 * F)), all_ends(static_cast<std::size_t>(8 * F * P));
   for (PetscInt f = 0; f < F; ++f) {
     const PetscInt last = f + F * (Z - 1);
@@ -310,50 +308,19 @@ void Monodomain1D::setup_reduced_system() {
   MPI_Allgather(ends.data(), static_cast<int>(8 * F), MPI_DOUBLE, all_ends.data(), static_cast<int>(8 * F),
                 MPI_DOUBLE, column_);
 
-  reduced_first_.assign(P, 0);
-  reduced_last_.assign(P, 0);
-  int R = 0;
-  for (int r = 0; r < P; ++r) {
-    reduced_first_[r] = R++;
-    reduced_last_[r] = lengths[r] > 1 ? R++ : reduced_first_[r];
-  }
-  reduced_size_ = R;
-  reduced_lu_.assign(static_cast<std::size_t>(F * R * R), 0.0);
-  reduced_pivots_.assign(static_cast<std::size_t>(F * R), 0);
+  // all_ends of rank r: [alpha | gamma | beta | delta | the 4 rhs couplings], F values each.
   rhs_coupling_.assign(static_cast<std::size_t>(4 * F * P), 0.0);
-  for (PetscInt f = 0; f < F; ++f) {
-    double* a = reduced_lu_.data() + f * R * R;
-    for (int r = 0; r < P; ++r) {
-      const double* e = all_ends.data() + 8 * F * r;
-      for (int c = 0; c < 4; ++c) rhs_coupling_[(4 * r + c) * F + f] = e[(4 + c) * F + f];
-      const int rows[2] = {reduced_first_[r], reduced_last_[r]};
-      const double u[2] = {e[f], e[F + f]}, w[2] = {e[2 * F + f], e[3 * F + f]};
-      for (int end = 0; end < (lengths[r] > 1 ? 2 : 1); ++end) {
-        double* row = a + rows[end] * R;
-        row[rows[end]] += 1.0;
-        if (r > 0) row[reduced_last_[r - 1]] += u[end];
-        if (r + 1 < P) row[reduced_first_[r + 1]] += w[end];
+  std::vector<double> coefficients(static_cast<std::size_t>(4 * F * P));
+  for (int r = 0; r < P; ++r)
+    for (int c = 0; c < 4; ++c)
+      for (PetscInt f = 0; f < F; ++f) {
+        coefficients[(4 * r + c) * F + f] = all_ends[(8 * r + c) * F + f];
+        rhs_coupling_[(4 * r + c) * F + f] = all_ends[(8 * r + 4 + c) * F + f];
       }
-    }
-    // Dense LU with partial pivoting (R = 2 pz at most: small).
-    int* piv = reduced_pivots_.data() + f * R;
-    for (int c = 0; c < R; ++c) {
-      int p = c;
-      for (int r = c + 1; r < R; ++r)
-        if (std::abs(a[r * R + c]) > std::abs(a[p * R + c])) p = r;
-      piv[c] = p;
-      if (p != c)
-        for (int k = 0; k < R; ++k) std::swap(a[c * R + k], a[p * R + k]);
-      MUSCLE_EMG_VERIFY(a[c * R + c] != 0.0, "Monodomain1D: singular reduced system");
-      for (int r = c + 1; r < R; ++r) {
-        const double l = a[r * R + c] / a[c * R + c];
-        a[r * R + c] = l;
-        for (int k = c + 1; k < R; ++k) a[r * R + k] -= l * a[c * R + k];
-      }
-    }
-  }
+  reduced_ = PartitionReducedSystem(P, F, coefficients.data());
   end_values_.assign(static_cast<std::size_t>(4 * F), 0.0);
   gathered_ends_.assign(static_cast<std::size_t>(4 * F * P), 0.0);
+  reduced_ends_.assign(static_cast<std::size_t>(2 * F * P), 0.0);
   left_.assign(static_cast<std::size_t>(F), 0.0);
   right_.assign(static_cast<std::size_t>(F), 0.0);
 }
@@ -368,42 +335,56 @@ void Monodomain1D::keep_old_ends(const double* vm) {
 
 void Monodomain1D::correct_with_reduced_system(double* x) {
   const PetscInt F = fibers_, Z = slices_;
-  const int P = column_size_, R = reduced_size_, me = column_rank_;
+  const int P = column_size_, me = column_rank_;
   for (PetscInt f = 0; f < F; ++f) {
     end_values_[f] = x[f];
     end_values_[F + f] = x[f + F * (Z - 1)];
   }
   MPI_Allgather(end_values_.data(), static_cast<int>(4 * F), MPI_DOUBLE, gathered_ends_.data(),
                 static_cast<int>(4 * F), MPI_DOUBLE, column_);
-  // gathered_ends_ of rank r: [y_1 | y_n | old v_1 | old v_n], F values each.
-  auto gathered = [&](int r, int c, PetscInt f) { return gathered_ends_[(4 * r + c) * F + f]; };
-  auto coupling = [&](int r, int c, PetscInt f) { return rhs_coupling_[(4 * r + c) * F + f]; };
-  std::vector<double> z(static_cast<std::size_t>(R));
+  // gathered_ends_ of rank r: [y_1 | y_n | old v_1 | old v_n], F values each. The reduced
+  // right-hand side of rank r: g = y_1 + b_below u_1 v_L + b_above w_1 v_R, h likewise with u_n, w_n.
+  const double* g_all = gathered_ends_.data();
+  const double* c_all = rhs_coupling_.data();
+  for (int r = 0; r < P; ++r) {
+    const double* y = g_all + 4 * F * r;
+    const double* c = c_all + 4 * F * r;
+    const double* v_left = r > 0 ? g_all + (4 * (r - 1) + 3) * F : nullptr;
+    const double* v_right = r + 1 < P ? g_all + (4 * (r + 1) + 2) * F : nullptr;
+    double* g = reduced_ends_.data() + 2 * F * r;
+    double* hh = g + F;
+#pragma omp simd
+    for (PetscInt f = 0; f < F; ++f) {
+      g[f] = y[f];
+      hh[f] = y[F + f];
+    }
+    if (v_left != nullptr) {
+#pragma omp simd
+      for (PetscInt f = 0; f < F; ++f) {
+        g[f] += c[f] * v_left[f];
+        hh[f] += c[F + f] * v_left[f];
+      }
+    }
+    if (v_right != nullptr) {
+#pragma omp simd
+      for (PetscInt f = 0; f < F; ++f) {
+        g[f] += c[2 * F + f] * v_right[f];
+        hh[f] += c[3 * F + f] * v_right[f];
+      }
+    }
+  }
+  reduced_.solve(reduced_ends_.data());
+  // The coefficients of u and w in x = y + (b_below v_L - a_below x_L) u + (b_above v_R - a_above x_R) w,
+  // x_L = q of the rank below, x_R = p of the rank above.
+  const double* x_left = me > 0 ? reduced_ends_.data() + (2 * (me - 1) + 1) * F : nullptr;
+  const double* x_right = me + 1 < P ? reduced_ends_.data() + 2 * (me + 1) * F : nullptr;
+  const double* v_left = me > 0 ? g_all + (4 * (me - 1) + 3) * F : nullptr;
+  const double* v_right = me + 1 < P ? g_all + (4 * (me + 1) + 2) * F : nullptr;
+  const double* a_hi = a_off_.data() + F * (Z - 1);
+  const double* b_hi = b_off_.data() + F * (Z - 1);
   for (PetscInt f = 0; f < F; ++f) {
-    for (int r = 0; r < P; ++r) {
-      const double v_left = r > 0 ? gathered(r - 1, 3, f) : 0.0,
-                   v_right = r + 1 < P ? gathered(r + 1, 2, f) : 0.0;
-      z[reduced_first_[r]] = gathered(r, 0, f) + coupling(r, 0, f) * v_left + coupling(r, 2, f) * v_right;
-      z[reduced_last_[r]] = gathered(r, 1, f) + coupling(r, 1, f) * v_left + coupling(r, 3, f) * v_right;
-    }
-    const double* a = reduced_lu_.data() + f * R * R;
-    const int* piv = reduced_pivots_.data() + f * R;
-    for (int c = 0; c < R; ++c) {
-      std::swap(z[c], z[piv[c]]);
-      for (int r = c + 1; r < R; ++r) z[r] -= a[r * R + c] * z[c];
-    }
-    for (int c = R - 1; c >= 0; --c) {
-      for (int k = c + 1; k < R; ++k) z[c] -= a[c * R + k] * z[k];
-      z[c] /= a[c * R + c];
-    }
-    // The coefficients of u and w in x = y + (b_below v_L - a_below x_L) u + (b_above v_R - a_above x_R) w.
-    const PetscInt last = f + F * (Z - 1);
-    const double x_left = me > 0 ? z[reduced_last_[me - 1]] : 0.0,
-                 x_right = me + 1 < P ? z[reduced_first_[me + 1]] : 0.0;
-    const double v_left = me > 0 ? gathered(me - 1, 3, f) : 0.0,
-                 v_right = me + 1 < P ? gathered(me + 1, 2, f) : 0.0;
-    left_[f] = b_off_below_[f] * v_left - a_off_below_[f] * x_left;
-    right_[f] = b_off_[last] * v_right - a_off_[last] * x_right;
+    left_[f] = x_left != nullptr ? b_off_below_[f] * v_left[f] - a_off_below_[f] * x_left[f] : 0.0;
+    right_[f] = x_right != nullptr ? b_hi[f] * v_right[f] - a_hi[f] * x_right[f] : 0.0;
   }
   const double* u = response_below_.data();
   const double* w = response_above_.data();
@@ -413,6 +394,94 @@ void Monodomain1D::correct_with_reduced_system(double* x) {
     const PetscInt o = F * kl;
 #pragma omp simd
     for (PetscInt f = 0; f < F; ++f) x[o + f] += cu[f] * u[o + f] + cw[f] * w[o + f];
+  }
+}
+
+// ---------------------------------------------------------------- the reduced system
+//
+// Interface k (k = 0..P-2) holds Z_k = (q_k, p_{k+1}); its two equations are
+//   gamma_k q_{k-1} + q_k + delta_k p_{k+1} = h_k,   alpha_{k+1} q_k + p_{k+1} + beta_{k+1} p_{k+2} =
+//   g_{k+1}.
+// Forward elimination leaves q_k = s_k - t_k p_{k+2}, p_{k+1} = m_k - n_k p_{k+2}: substituting q_{k-1}
+// into the first equation turns delta_k into delta'_k = delta_k - gamma_k t_{k-1} and h_k into
+// h_k - gamma_k s_{k-1}; the 2x2 block [1 delta'_k; alpha_{k+1} 1] then has det_k = 1 - delta'_k alpha_{k+1},
+// t_k = -delta'_k beta_{k+1} / det_k, n_k = beta_{k+1} / det_k. Back substitution from p_{P-1} = m_{P-2}
+// gives the interfaces; p_0 = g_0 - beta_0 p_1 and q_{P-1} = h_{P-1} - gamma_{P-1} q_{P-2} close it.
+
+PartitionReducedSystem::PartitionReducedSystem(int segments, std::ptrdiff_t fibers, const double* c)
+    : segments_(segments), fibers_(fibers) {
+  MUSCLE_EMG_VERIFY(segments >= 1 && fibers >= 0, "PartitionReducedSystem: no segments");
+  const std::ptrdiff_t F = fibers, P = segments;
+  factors_.assign(static_cast<std::size_t>((6 * (P - 1) + 2) * F), 0.0);
+  auto coefficient = [&](std::ptrdiff_t r, int which, std::ptrdiff_t f) {
+    return c[(4 * r + which) * F + f];
+  };
+  enum { alpha, gamma, beta, delta };
+  double* tail = factors_.data() + 6 * (P - 1) * F;
+  for (std::ptrdiff_t f = 0; f < F; ++f) {
+    double t_previous = 0.0;
+    for (std::ptrdiff_t k = 0; k + 1 < P; ++k) {
+      double* x = factors_.data() + 6 * F * k + f;
+      const double gamma_k = k > 0 ? coefficient(k, gamma, f) : 0.0;
+      const double delta_k = coefficient(k, delta, f) - gamma_k * t_previous;
+      const double alpha_next = coefficient(k + 1, alpha, f);
+      const double beta_next = k + 2 < P ? coefficient(k + 1, beta, f) : 0.0;
+      const double det = 1.0 - delta_k * alpha_next;
+      if (!(det > 0.0)) {
+        throw RuntimeError(
+            "fiber 1D solve: the partition method's reduced system has a block of determinant " +
+            std::to_string(det) + " at interface " + std::to_string(k) + " (not diagonally dominant)");
+      }
+      x[0] = gamma_k;
+      x[F] = delta_k;
+      x[2 * F] = alpha_next;
+      x[3 * F] = 1.0 / det;
+      x[4 * F] = -delta_k * beta_next / det;
+      x[5 * F] = beta_next / det;
+      t_previous = x[4 * F];
+    }
+    tail[f] = P > 1 ? coefficient(0, beta, f) : 0.0;
+    tail[F + f] = P > 1 ? coefficient(P - 1, gamma, f) : 0.0;
+  }
+}
+
+void PartitionReducedSystem::solve(double* ends) const {
+  const std::ptrdiff_t F = fibers_, P = segments_;
+  if (P == 1) return;  // p_0 = g_0, q_0 = h_0
+  auto p = [&](std::ptrdiff_t r) { return ends + 2 * F * r; };
+  auto q = [&](std::ptrdiff_t r) { return ends + 2 * F * r + F; };
+  for (std::ptrdiff_t k = 0; k + 1 < P; ++k) {  // forward: q_k <- s_k, p_{k+1} <- m_k
+    const double* x = factors_.data() + 6 * F * k;
+    double* qk = q(k);
+    double* pk = p(k + 1);
+    const double* s_previous = k > 0 ? q(k - 1) : qk;  // gamma_0 = 0
+#pragma omp simd
+    for (std::ptrdiff_t f = 0; f < F; ++f) {
+      const double top = qk[f] - x[f] * s_previous[f], bottom = pk[f];
+      qk[f] = (top - x[F + f] * bottom) * x[3 * F + f];
+      pk[f] = (bottom - x[2 * F + f] * top) * x[3 * F + f];
+    }
+  }
+  for (std::ptrdiff_t k = P - 3; k >= 0; --k) {  // back: with p_{k+2} final
+    const double* x = factors_.data() + 6 * F * k;
+    const double* after = p(k + 2);
+    double* qk = q(k);
+    double* pk = p(k + 1);
+#pragma omp simd
+    for (std::ptrdiff_t f = 0; f < F; ++f) {
+      qk[f] -= x[4 * F + f] * after[f];
+      pk[f] -= x[5 * F + f] * after[f];
+    }
+  }
+  const double* tail = factors_.data() + 6 * (P - 1) * F;
+  const double* p1 = p(1);
+  const double* q_before = q(P - 2);
+  double* p0 = p(0);
+  double* q_last = q(P - 1);
+#pragma omp simd
+  for (std::ptrdiff_t f = 0; f < F; ++f) {
+    p0[f] -= tail[f] * p1[f];
+    q_last[f] -= tail[F + f] * q_before[f];
   }
 }
 

@@ -24,8 +24,8 @@
 ///   computed once; one z-slice of the local fibers is contiguous, so every sweep step
 ///   vectorizes over fibers. With pz > 1 a partition (substructuring) method: each rank solves
 ///   its segment, the ranks of a fiber column exchange 4 values per fiber (one MPI_Allgather, the
-///   only message of the step) and solve the small reduced system for the segment end values,
-///   then correct their segment.
+///   only message of the step) and solve the small reduced system for the segment end values
+///   (PartitionReducedSystem: O(pz) per fiber), then correct their segment.
 /// - `petsc_cg`: PETSc KSP CG with block Jacobi / ILU(0) (exact for the tridiagonal blocks when
 ///   pz = 1: one iteration), options prefix `fiber_` (e.g. -fiber_ksp_rtol).
 
@@ -33,6 +33,7 @@
 #include <petscdm.h>
 #include <petscksp.h>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,40 @@ struct MonodomainParameters {
   /// `fiber.conductivity` when given, else derived from volume.sigma_i/sigma_e along the fibers
   /// (harmonic_conductivity); a located InputError when sigma_i along is 0 then.
   static MonodomainParameters from(const ScenarioView& scenario);
+};
+
+/// The reduced system of the partition method (Wang 1981; the SPIKE algorithm's reduced system)
+/// for F fibers, each split into P segments along z. Its unknowns per fiber are the new values
+/// of each segment's first node p_r and last node q_r (r = 0..P-1), its equations
+///
+///   p_r + alpha_r q_{r-1} + beta_r p_{r+1} = g_r,    q_r + gamma_r q_{r-1} + delta_r p_{r+1} = h_r,
+///
+/// alpha = a_below u_1, gamma = a_below u_n, beta = a_above w_1, delta = a_above w_n (the end
+/// entries of the segment's responses u = A_r^-1 e_1, w = A_r^-1 e_n times the couplings to the
+/// neighbour segments; 0 at the fiber's ends). A one-node segment has p_r = q_r by construction.
+/// p_0 and q_{P-1} appear in no other equation; the interface pairs (q_k, p_{k+1}), k = 0..P-2,
+/// form a block tridiagonal system of 2x2 blocks whose off-diagonal blocks have a single entry.
+/// It is factored once by block LU without pivoting (the blocks' determinants are checked: the
+/// theta-scheme matrices are strictly diagonally dominant, and so is the reduced system), and each
+/// solve costs about 12 flops per interface and fiber, vectorized over the fibers: O(P) per fiber,
+/// where a dense LU of the 2P unknowns costs O(P^2) flops and bytes. Not collective.
+class PartitionReducedSystem {
+ public:
+  PartitionReducedSystem() = default;
+  /// `coefficients`: [segment r][4][fiber f] = alpha_r, gamma_r, beta_r, delta_r of fiber f
+  /// (dimensionless). alpha_0 = gamma_0 = beta_{P-1} = delta_{P-1} = 0 are assumed (not read).
+  /// Throws a RuntimeError when a block's determinant is not positive.
+  PartitionReducedSystem(int segments, std::ptrdiff_t fibers, const double* coefficients);
+  /// `ends`: [segment r][2][fiber f] = g_r, h_r in; p_r, q_r out (in place) [mV].
+  void solve(double* ends) const;
+  int segments() const { return segments_; }
+
+ private:
+  int segments_ = 0;
+  std::ptrdiff_t fibers_ = 0;
+  // Per interface k: [k][6][f] = gamma_k, delta'_k, alpha_{k+1}, 1/det_k, t_k, n_k; then beta_0 and
+  // gamma_{P-1} per fiber.
+  std::vector<double> factors_;
 };
 
 class Monodomain1D {
@@ -121,14 +156,12 @@ class Monodomain1D {
   std::vector<double> halo_below_, halo_above_;  // petsc_cg, pz > 1: Vm of nodes zs-1 and zs+nz, per fiber
   std::vector<double> slice_buffer_;             // 2 slices: old values while rhs overwrites vm
 
-  // thomas, pz > 1: segment responses to unit end loads and the reduced system (per fiber, dense LU).
+  // thomas, pz > 1: segment responses to unit end loads and the reduced system (per fiber, O(pz)).
   std::vector<double> response_below_, response_above_;  // u = A_loc^-1 e_1, w = A_loc^-1 e_n
-  int reduced_size_ = 0;
-  std::vector<int> reduced_first_, reduced_last_;   // per column rank: unknown index of its first/last node
-  std::vector<double> reduced_lu_;                  // [fiber][R x R]
-  std::vector<int> reduced_pivots_;                 // [fiber][R]
+  PartitionReducedSystem reduced_;
   std::vector<double> rhs_coupling_;                // [column][4][fiber]: b_below u_1, u_n, b_above w_1, w_n
   std::vector<double> end_values_, gathered_ends_;  // [4][fiber]: y_1, y_n, old v_1, v_n / [column][4][fiber]
+  std::vector<double> reduced_ends_;                // [column][2][fiber]: the reduced rhs, then p_r, q_r
   std::vector<double> left_, right_;                // per fiber: the coefficients of u and w
 
   // petsc_cg

@@ -5,3 +5,4 @@ muscle_emg_unit_test(test_stimulation test_stimulation.cpp)
 muscle_emg_unit_test(test_stimulus_threshold test_stimulus_threshold.cpp ../cell/single_cell.cpp)
 target_link_libraries(test_stimulus_threshold PRIVATE
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
+muscle_emg_unit_test(test_partition_reduced_system test_partition_reduced_system.cpp)
