@@ -67,9 +67,132 @@ std::string every(int k) {
 }
 
 std::string seconds_text(double s) {
-  if (s < 120) return fmt::format("{:.1f} s", s);
+  if (!std::isfinite(s)) return "unbounded";
+  if (s < 120) return fmt::format("{:.2g} s", s);
   if (s < 7200) return fmt::format("{:.1f} min", s / 60);
   return fmt::format("{:.1f} h", s / 3600);
+}
+
+// ---------------------------------------------------------------- run-time model
+//
+// Seconds per simulated ms on the most loaded rank, low / central / high, term by term
+// (docs/performance.md, "Model"): each constant is measured here (bench/, tests/mpi/comm),
+// counted, or assumed, as its comment says.
+struct TimeRange {
+  double low = 0, central = 0, high = 0;
+  TimeRange& operator+=(const TimeRange& o) {
+    low += o.low;
+    central += o.central;
+    high += o.high;
+    return *this;
+  }
+};
+TimeRange scaled(double x, TimeRange r) { return {x * r.low, x * r.central, x * r.high}; }
+
+// Fiber columns (px py of them, pz consecutive ranks each under block placement) whose ranks
+// span two nodes of `per_node` ranks.
+int columns_spanning_nodes(const Decomposition& d, int per_node) {
+  int split = 0;
+  for (int column = 0; column < d.px * d.py; ++column)
+    split += (column * d.pz) / per_node != (column * d.pz + d.pz - 1) / per_node ? 1 : 0;
+  return split;
+}
+
+struct RunTimeModel {
+  TimeRange fibers, fiber_messages, volume, init, output;  // [s per ms] except init, output [s]
+  bool columns_on_one_node = true;  // every fiber column's ranks on one node (block placement)
+  TimeRange per_ms() const {
+    TimeRange r = fibers;
+    r += fiber_messages;
+    r += volume;
+    return r;
+  }
+};
+
+RunTimeModel run_time_model(const MeshParameters& mesh, const Decomposition& d, const RankLoad& load,
+                            const SplittingParameters& splitting, const VolumeParameters& volume,
+                            double seconds_per_fiber_node_step, double seconds_per_volume_node_solve,
+                            double output_bytes) {
+  RunTimeModel m;
+  const double steps_per_ms = 1.0 / splitting.dt_splitting;
+  const double diffusion_steps = std::round(splitting.dt_splitting / splitting.dt_1d);  // 3 at the paper's
+  // 0D + 1D per node-step: measured 26.8-33.4 ns around the calibration's 29.5 (bench/scaling);
+  // high: 24 ranks sharing a node's memory bandwidth, assumed 1.6x.
+  m.fibers = scaled(steps_per_ms * static_cast<double>(load.fiber_max) * seconds_per_fiber_node_step,
+                    {0.9, 1.0, 1.6});
+  // Block placement puts ranks r..r+pz-1 of a column on one node when ranks_per_node is a
+  // multiple of pz; otherwise some columns span two nodes.
+  const int per_node = mesh.ranks_per_node > 0 ? mesh.ranks_per_node : d.ranks();
+  m.columns_on_one_node = d.pz == 1 || columns_spanning_nodes(d, per_node) == 0;
+  if (d.pz > 1) {
+    // Per diffusion step: one Allgather among pz ranks (counted: 4 x 8 B per fiber out, pz times
+    // that in; tests/mpi/comm), latency alpha log2 pz + bytes in / bandwidth (alpha 0.5/1/3 us
+    // within a node, 2/5/10 us across nodes; 8/4/2 GB/s per rank: assumed), and the O(pz) reduced
+    // solve, 2.6/3.5/5 ns per interface and fiber (measured 2.6-3.7, bench_fiber reduced).
+    const double fibers = static_cast<double>(load.fiber_max) /
+                          std::max(1.0, std::ceil(static_cast<double>(mesh.fiber_elements + 1) / d.pz));
+    const double bytes_in = 32.0 * fibers * d.pz, hops = std::ceil(std::log2(static_cast<double>(d.pz)));
+    const TimeRange alpha =
+        m.columns_on_one_node ? TimeRange{0.5e-6, 1e-6, 3e-6} : TimeRange{2e-6, 5e-6, 10e-6};
+    const TimeRange bandwidth{8e9, 4e9, 2e9}, reduced{2.6e-9, 3.5e-9, 5e-9};
+    auto per_step = [&](double a, double b, double c) {
+      return a * hops + bytes_in / b + c * (d.pz - 1) * fibers;
+    };
+    m.fiber_messages =
+        scaled(steps_per_ms * diffusion_steps, {per_step(alpha.low, bandwidth.low, reduced.low),
+                                                per_step(alpha.central, bandwidth.central, reduced.central),
+                                                per_step(alpha.high, bandwidth.high, reduced.high)});
+  }
+  if (volume.dt > 0) {
+    // The calibration's seconds per 3D node and solve hold its 105 GMRES iterations (row 1);
+    // rows with near-cubic elements need 18-34 (issue 15's counts): low/central/high 18/34/105.
+    // Per iteration 11 reductions (counted, tests/mpi/comm) of alpha_net log2 P, alpha_net
+    // 1/2/5 us (assumed; Aries latency ~1.3 us).
+    const double solves_per_ms = 1.0 / volume.dt, ranks = d.ranks();
+    const double per_iteration = seconds_per_volume_node_solve / 105.0 * static_cast<double>(load.volume_max);
+    const double levels = ranks > 1 ? std::ceil(std::log2(ranks)) : 0.0;
+    // Point-to-point: 187 messages per iteration on the busiest of 24 ranks (counted), ~640 on an
+    // interior rank at 27,744 (issue 15's count): 187/400/640 of 0.3/0.5/1 us each (assumed).
+    auto solve = [&](double its, double alpha, double messages, double per_message) {
+      return its * (per_iteration + 11.0 * alpha * levels + (ranks > 1 ? messages * per_message : 0.0));
+    };
+    const TimeRange one{solve(18, 1e-6, 187, 0.3e-6), solve(34, 2e-6, 400, 0.5e-6),
+                        solve(105, 5e-6, 640, 1e-6)};
+    m.volume = scaled(solves_per_ms, one);
+    // Init: the AMG set-up, 2/5/10 solves' worth (assumed), once.
+    m.init = {2 * one.low, 5 * one.central, 10 * one.high};
+  }
+  // Output: the job's bytes at 5/1/0.2 GB/s of file-system bandwidth (assumed).
+  m.output = {output_bytes / 5e9, output_bytes / 1e9, output_bytes / 0.2e9};
+  return m;
+}
+
+void report_placement(std::ostream& out, const MeshParameters& mesh, const Decomposition& d) {
+  const int per_node = mesh.ranks_per_node > 0 ? mesh.ranks_per_node : d.ranks();
+  const int nodes = (d.ranks() + per_node - 1) / per_node;
+  out << fmt::format(
+      "nodes        {} of {} ranks ({})\n", nodes, per_node,
+      mesh.ranks_per_node > 0 ? "parallel.ranks_per_node" : "parallel.ranks_per_node not given: one node");
+  if (d.pz == 1) {
+    out << "placement    every fiber on one rank: no fiber spans ranks\n";
+    return;
+  }
+  const int split = columns_spanning_nodes(d, per_node);
+  if (split == 0) {
+    out << fmt::format(
+        "placement    each fiber's {} ranks share a node under block placement (consecutive ranks on a node, "
+        "SLURM's default); round-robin (cyclic) placement would put them on {} nodes (the paper's Fig. 3b: "
+        "25x "
+        "slower 1D)\n",
+        d.pz, std::min(d.pz, nodes));
+  } else {
+    out << fmt::format(
+        "placement    warning: {} of {} fiber columns span two nodes: {} ranks per node is not a multiple of "
+        "pz = {}; their 1D Allgather crosses the network at every step (choose ranks per node as a multiple "
+        "of "
+        "{})\n",
+        split, d.px * d.py, per_node, d.pz, d.pz);
+  }
 }
 
 }  // namespace
@@ -163,6 +286,7 @@ void report_job_estimate(std::ostream& out, const Scenario& scenario, const Mesh
                      m.fiber_grid_nodes(), m.volume_nodes());
   out << fmt::format("per rank     fiber nodes {}..{}, 3D nodes {}..{}\n", load.fiber_min, load.fiber_max,
                      load.volume_min, load.volume_max);
+  report_placement(out, mesh, decomposition);
   const MemoryPerNode per_node = memory_per_node(scenario, mesh, decomposition);
   const double peak = estimated_peak_bytes(scenario, mesh, decomposition);
   out << fmt::format(
@@ -176,7 +300,7 @@ void report_job_estimate(std::ostream& out, const Scenario& scenario, const Mesh
   const SplittingParameters splitting = SplittingParameters::from(scenario);
   const VolumeParameters volume = VolumeParameters::from(scenario);
   const double steps = std::ceil(run.end_time / splitting.dt_splitting - 1e-9);
-  const double solves = std::floor(run.end_time / volume.dt + 1e-9) + 1;
+  const double solves = volume.dt > 0 ? std::floor(run.end_time / volume.dt + 1e-9) + 1 : 0.0;  // dt 0: none
   const double outputs = std::ceil(run.end_time / run.output_interval - 1e-9) + 1;
   out << fmt::format(
       "steps        {:.0f} splitting steps of {:g} us, {:.0f} 3D solves, {:.0f} output steps\n", steps,
@@ -227,15 +351,24 @@ void report_job_estimate(std::ostream& out, const Scenario& scenario, const Mesh
   }
   const double per_fiber_node = c["seconds_per_fiber_node_step"].get<double>();
   const double per_volume_node = c["seconds_per_volume_node_solve"].get<double>();
-  const double compute = steps * per_fiber_node * static_cast<double>(load.fiber_max) +
-                         solves * per_volume_node * static_cast<double>(load.volume_max);
+  const RunTimeModel model =
+      run_time_model(mesh, decomposition, load, splitting, volume, per_fiber_node, per_volume_node, total);
+  const TimeRange per_ms = model.per_ms();
+  const double ms = run.end_time;
   out << fmt::format(
-      "run time     about {} for {:g} ms ({} per simulated ms) of computation per rank, from the per-node "
+      "run time     about {} ({} to {}) for {:g} ms: {} per simulated ms ({} to {}; fibers {}, 1D messages "
+      "and "
+      "reduced solve {}, 3D {}), init about {} ({} to {}), output about {} ({} to {}); from the per-node "
       "costs "
-      "measured on {} ({}); communication, 3D iteration growth and output not included "
-      "(docs/performance.md)\n",
-      seconds_text(compute), run.end_time, seconds_text(compute / run.end_time), c.value("machine", "?"),
-      c.value("date", "?"));
+      "measured on {} ({}) and the model of docs/performance.md\n",
+      seconds_text(ms * per_ms.central + model.init.central + model.output.central),
+      seconds_text(ms * per_ms.low + model.init.low + model.output.low),
+      seconds_text(ms * per_ms.high + model.init.high + model.output.high), ms, seconds_text(per_ms.central),
+      seconds_text(per_ms.low), seconds_text(per_ms.high), seconds_text(model.fibers.central),
+      seconds_text(model.fiber_messages.central), seconds_text(model.volume.central),
+      seconds_text(model.init.central), seconds_text(model.init.low), seconds_text(model.init.high),
+      seconds_text(model.output.central), seconds_text(model.output.low), seconds_text(model.output.high),
+      c.value("machine", "?"), c.value("date", "?"));
 }
 
 }  // namespace muscle_emg
