@@ -234,6 +234,11 @@ MemoryPerNode memory_per_node(const Scenario& scenario, const MeshParameters& /*
   // rank, 2,180 B on 2, tests/system/estimate).
   if (d.ranks() > 1) m.volume.push_back({"parallel AMG set-up (hypre ParCSR)", 2 * 27 * 12.0});
   if (run.write_volume) m.volume.push_back({"volume.h5 mesh + field buffers", 24.0 + 64 + 16});
+  // What the peaks measured on 1 rank held beyond the parts above (tests/system/estimate: 24 MiB
+  // for 1.4 M fiber nodes, 34 MiB for 286 k 3D nodes; allocator slack and PETSc's work arrays),
+  // so that the estimate covers the peak rather than falling 6-7 % short of it.
+  m.fiber.push_back({"allocator slack and work arrays (measured)", 18.0});
+  m.volume.push_back({"allocator slack and work arrays (measured)", 125.0});
   return m;
 }
 
@@ -249,11 +254,24 @@ double MemoryPerNode::volume_bytes() const {
   return b;
 }
 
+// HDF5 keeps about 10 kB per output step's group and datasets for as long as the file is open
+// (measured with the demo: +5.6 MiB over 600 fibers.h5 steps, the same at 1/10 of the nodes per
+// step, none without fibers.h5; not the open objects, which stay at 3-4, nor the metadata cache's
+// size, which changed nothing when fixed at 1 MiB): the peak grows with the number of steps.
+double output_steps_bytes(const Scenario& scenario) {
+  const RunParameters run = RunParameters::from(scenario);
+  const VolumeParameters volume = VolumeParameters::from(scenario);
+  const double outputs = std::ceil(run.end_time / run.output_interval - 1e-9) + 1;
+  const double solves = volume.dt > 0 ? std::floor(run.end_time / volume.dt + 1e-9) + 1 : 0.0;
+  return output_step_bytes *
+         ((run.write_fibers ? outputs : 0.0) + (run.write_volume ? std::min(outputs, solves) : 0.0));
+}
+
 double estimated_peak_bytes(const Scenario& scenario, const MeshParameters& mesh, const Decomposition& d) {
   const MemoryPerNode m = memory_per_node(scenario, mesh, d);
   const RankLoad load = rank_load(mesh, d);
-  return process_baseline_bytes + m.fiber_bytes() * static_cast<double>(load.fiber_max) +
-         m.volume_bytes() * static_cast<double>(load.volume_max);
+  return process_baseline_bytes + unitemized_bytes + m.fiber_bytes() * static_cast<double>(load.fiber_max) +
+         m.volume_bytes() * static_cast<double>(load.volume_max) + output_steps_bytes(scenario);
 }
 
 // ---------------------------------------------------------------- calibration
@@ -290,10 +308,11 @@ void report_job_estimate(std::ostream& out, const Scenario& scenario, const Mesh
   const MemoryPerNode per_node = memory_per_node(scenario, mesh, decomposition);
   const double peak = estimated_peak_bytes(scenario, mesh, decomposition);
   out << fmt::format(
-      "memory       about {} per rank at most, {} in all ({:.0f} MiB of libraries, {:.0f} B per fiber node, "
-      "{:.0f} B per 3D node as the solvers allocate)\n",
-      bytes_text(peak), bytes_text(peak * ranks), process_baseline_bytes / 1048576.0, per_node.fiber_bytes(),
-      per_node.volume_bytes());
+      "memory       about {} per rank at most, {} in all ({:.0f} MiB of libraries and not itemized, {:.0f} B "
+      "per "
+      "fiber node, {:.0f} B per 3D node as the solvers allocate, {} for the output files' steps)\n",
+      bytes_text(peak), bytes_text(peak * ranks), (process_baseline_bytes + unitemized_bytes) / 1048576.0,
+      per_node.fiber_bytes(), per_node.volume_bytes(), bytes_text(output_steps_bytes(scenario)));
 
   // Steps and output, as Simulation::run counts them.
   const RunParameters run = RunParameters::from(scenario);

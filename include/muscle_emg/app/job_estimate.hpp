@@ -18,6 +18,18 @@ namespace muscle_emg {
 /// buffers, measured as the peak of a 4 x 4 fiber run (51 MiB).
 inline constexpr double process_baseline_bytes = 51.0 * 1024 * 1024;
 
+/// What the itemized parts below leave out (motor units, probes, the EMG's samples and weights,
+/// allocator slack): the demo's measured peak minus the itemized estimate, 2.4 MiB at 1 ms on
+/// 1 rank (tests/system/estimate/test_memory_growth.sh), rounded up.
+inline constexpr double unitemized_bytes = 3.0 * 1024 * 1024;
+
+/// What HDF5 holds per output step written (fibers.h5, volume.h5) while the file is open,
+/// measured (job_estimate.cpp): the peak memory grows with the run's output steps.
+inline constexpr double output_step_bytes = 10.0 * 1024;
+
+/// Not collective. output_step_bytes times the output steps `scenario` writes.
+double output_steps_bytes(const Scenario& scenario);
+
 /// Bytes per owned node, part by part, as each solver allocates them.
 struct MemoryPerNode {
   struct Part {
