@@ -18,6 +18,7 @@
 
 #include <petscdmda.h>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -136,6 +137,11 @@ class MuscleMesh {
   const MeshParameters& parameters() const { return parameters_; }
   /// Wall time of reading the mesh file on this rank [s] (0 for built-in shapes).
   double read_seconds() const { return read_seconds_; }
+  /// Bytes of coordinates this rank read from the mesh file (its hyperslab; 0 for built-in
+  /// shapes): the grid columns of its fibers plus a 3D element on each side, over the whole length.
+  std::int64_t file_bytes_read() const {
+    return columns_ ? static_cast<std::int64_t>(sizeof(double) * columns_->xyz.size()) : 0;
+  }
 
   /// Position [cm] of fiber node (i, j, k) for any k of an owned fiber column (i, j in the
   /// owned fiber box; not collective).
