@@ -77,8 +77,9 @@ struct MonodomainParameters {
 /// neighbour segments; 0 at the fiber's ends). A one-node segment has p_r = q_r by construction.
 /// p_0 and q_{P-1} appear in no other equation; the interface pairs (q_k, p_{k+1}), k = 0..P-2,
 /// form a block tridiagonal system of 2x2 blocks whose off-diagonal blocks have a single entry.
-/// It is factored once by block LU without pivoting (the blocks' determinants are checked: the
-/// theta-scheme matrices are strictly diagonally dominant, and so is the reduced system), and each
+/// It is factored once by block LU without pivoting (the blocks' determinants are checked
+/// positive; with the lumped mass the reduced rows are strictly diagonally dominant, since A_r is
+/// an M-matrix with A_r 1 = m + |a_below| e_1 + |a_above| e_n; the consistent mass was tested), and each
 /// solve costs about 12 flops per interface and fiber, vectorized over the fibers: O(P) per fiber,
 /// where a dense LU of the 2P unknowns costs O(P^2) flops and bytes. Not collective.
 class PartitionReducedSystem {
