@@ -6,3 +6,4 @@ muscle_emg_unit_test(test_fiber_cell_integrators test_fiber_cell_integrators.cpp
 muscle_emg_unit_test(test_stimulus_threshold test_stimulus_threshold.cpp ../cell/single_cell.cpp)
 target_link_libraries(test_stimulus_threshold PRIVATE
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
+muscle_emg_unit_test(test_partition_reduced_system test_partition_reduced_system.cpp)
