@@ -12,6 +12,7 @@
 #include "muscle_emg/app/command_line.hpp"
 #include "muscle_emg/app/simulation.hpp"
 #include "muscle_emg/util/error.hpp"
+#include "muscle_emg/util/stop_signals.hpp"
 
 namespace {
 
@@ -41,8 +42,14 @@ bool input_accepted(MPI_Comm comm, const std::function<void()>& phase) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Stop signals only set a flag, from the first instruction on (the run acts on it where its
+  // ranks can agree); PETSc's own handler, which would abort on SIGHUP or SIGUSR1, stays off.
+  install_stop_handlers();
+  PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr);
   int petsc_argc = 1;  // PETSc options come from the scenario's fiber.petsc and volume.petsc keys
   if (PetscInitialize(&petsc_argc, &argv, nullptr, nullptr) != 0) return 1;
+  install_stop_handlers();  // again: whatever MPI's start-up installed, ours act
+  inject_signal_faults("init", PETSC_COMM_WORLD);
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // HDF5's error stack on stderr: our errors say what failed
@@ -57,7 +64,12 @@ int main(int argc, char** argv) {
     if (!valid) {
       status = 2;
     } else if (simulation && cli->dry_run) {
-      simulation->report_dry_run(std::cout);
+      if (const int signal = agree_on_stop("dry_run", PETSC_COMM_WORLD); signal != 0) {
+        if (rank == 0) std::cerr << "interrupted by " << signal_name(signal) << " during the dry-run\n";
+        status = Simulation::interrupted_status;
+      } else {
+        simulation->report_dry_run(std::cout);
+      }
     } else if (simulation) {
       status = simulation->run();
     }

@@ -4,9 +4,12 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
+#include <climits>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -18,10 +21,13 @@
 #include "muscle_emg/io/emg_file.hpp"
 #include "muscle_emg/io/grid_series.hpp"
 #include "muscle_emg/io/motor_unit_record.hpp"
+#include "muscle_emg/io/output_lock.hpp"
 #include "muscle_emg/io/run_report.hpp"
 #include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/util/error.hpp"
+#include "muscle_emg/util/file_paths.hpp"
 #include "muscle_emg/util/phase_timer.hpp"
+#include "muscle_emg/util/stop_signals.hpp"
 #include "muscle_emg/volume/fiber_to_volume.hpp"
 #include "muscle_emg/volume/potential_flow.hpp"
 
@@ -40,7 +46,7 @@ void RunParameters::declare(ParameterRegistry& r) {
   r.boolean("output.gates", false, "Write the gating states m, h, n into fibers.h5 beside Vm.");
   r.real("checkpoint.interval", Dimension::time, 0.0, Range::non_negative(3.6e6),
          "Simulated time between checkpoints (DIR/checkpoint.h5, each replacing the last); 0: only when a "
-         "signal (SIGTERM, SIGUSR1, SIGINT) stops the run. At most 1 h, the longest simulation.end_time, and "
+         "signal (SIGTERM, SIGUSR1, SIGHUP, SIGINT) stops the run. At most 1 h, the longest simulation.end_time, and "
          "at most 10^4 checkpoints per run (each writes every fiber's state).");
   r.real("checkpoint.wall_interval", Dimension::time, 0.0, Range::non_negative(8.64e7),
          "Wall-clock time between checkpoints, e.g. 1800 s; 0: none. At most a day, longer than batch jobs "
@@ -120,41 +126,6 @@ LoopState LoopState::from_json(const nlohmann::json& j) {
 
 namespace {
 
-// The signal that asked the run to stop (SIGTERM from scancel or a time limit, SIGUSR1 from
-// SLURM's --signal, SIGINT from Ctrl-C), 0 while none.
-volatile std::sig_atomic_t stop_request = 0;
-extern "C" void request_stop(int signal) {
-  if (stop_request != 0) {  // a second signal: stop at once (Ctrl-C twice, mpirun's abort)
-    std::signal(signal, SIG_DFL);
-    std::raise(signal);
-  }
-  stop_request = signal;
-}
-
-void restore_default_handlers() {
-  for (const int signal : {SIGTERM, SIGUSR1, SIGINT}) std::signal(signal, SIG_DFL);
-}
-
-void install_stop_handlers() {
-  struct sigaction action {};
-  action.sa_handler = request_stop;
-  sigemptyset(&action.sa_mask);
-  for (const int signal : {SIGTERM, SIGUSR1, SIGINT}) sigaction(signal, &action, nullptr);
-}
-
-std::string signal_name(int signal) {
-  switch (signal) {
-    case SIGTERM:
-      return "SIGTERM";
-    case SIGUSR1:
-      return "SIGUSR1";
-    case SIGINT:
-      return "SIGINT";
-    default:
-      return "signal " + std::to_string(signal);
-  }
-}
-
 // Keys a restart may change: they decide what is written and when, not what is computed. The
 // output strides shape fibers.h5's grid, which a restart appends to: they stay.
 bool output_only_key(const std::string& key) {
@@ -198,6 +169,15 @@ std::string shell_quoted(const std::string& text) {
   std::string q = "'";
   for (const char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
+}
+
+// Rank 0's answer, on every rank. Collective.
+bool rank0_says(MPI_Comm comm, const std::function<bool()>& question) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  int answer = rank == 0 && question() ? 1 : 0;
+  MPI_Bcast(&answer, 1, MPI_INT, 0, comm);
+  return answer != 0;
 }
 
 std::string duration_text(double seconds) {
@@ -273,46 +253,123 @@ void Simulation::report_dry_run(std::ostream& out) const {
   if (rank == 0) report_job_estimate(out, scenario_, mesh_parameters_, decomposition_);
 }
 
+// The longest name a run writes into its output directory ("checkpoint.h5.tmp") and a margin.
+constexpr std::size_t longest_output_name = 32;
+
 void Simulation::check_output_directory(const CommandLine& command_line) {
   namespace fs = std::filesystem;
   const std::string& dir = run_parameters_.directory;
   auto fail = [&](const std::string& what, const std::string& expected) {
     if (!command_line.restart_dir.empty())
-      throw InputError("--restart " + dir + ": " + what + " (expected " + expected + ")");
+      throw InputError("--restart " + shown_path(dir) + ": " + what + " (expected " + expected + ")");
     if (!command_line.output_dir.empty())
-      throw InputError("--output " + dir + ": " + what + " (expected " + expected + ")");
-    scenario_.fail("output.directory", dir + ": " + what, expected);
+      throw InputError("--output " + shown_path(dir) + ": " + what + " (expected " + expected + ")");
+    scenario_.fail("output.directory", shown_path(dir) + ": " + what, expected);
   };
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    fail("is not a directory", "a directory or a new path");
+  check_output_path(dir, fail);
+  // One run per directory: the lock comes before any other look at what the directory holds, so
+  // that an --overwrite or --restart of a run still writing there is refused, not obeyed.
+  const std::string holder = "muscle-emg " + shell_quoted(scenario_.file()) + overrides_text_ +
+                             (restart_dir_.empty() ? " --output " : " --restart ") + shell_quoted(dir);
+  lock_ = OutputLock::acquire(dir, holder, comm_, fail);
+  const nlohmann::json summary = read_summary(dir, comm_);
+  const bool stopped_early = summary.is_object() && summary.value("state", "") == "interrupted" &&
+                             summary.value("stopped_before_first_step", false);
   if (!restart_dir_.empty()) {
+    if (stopped_early && !rank0_says(comm_, [&] { return Checkpoint::exists(dir); })) {
+      // Stopped before its first step (nothing computed, no checkpoint): the restart that a
+      // resume job asks for starts the run afresh, with the scenario it started with.
+      if (summary.contains("scenario"))
+        check_checkpoint_scenario(summary.at("scenario"), dir + "/summary.json");
+      restart_dir_.clear();
+      overwrite_ = true;
+      restarted_afresh_ = true;
+      return;
+    }
     checkpoint_ = Checkpoint::read_record(dir, comm_);
-    check_checkpoint_scenario();
+    check_checkpoint_scenario(checkpoint_.at("scenario"), "the checkpoint in " + restart_dir_);
+    check_restart_end_time();
     read_checkpoint_loop();
     return;
   }
-  if (overwrite_ || !fs::is_directory(dir, ec)) return;
+  if (overwrite_ || !fs::is_directory(dir)) return;
+  std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string n = entry.path().filename().string();
     if (n == "run.log" || n == "summary.json" || n == Checkpoint::file_name || n == "fibers.h5" ||
         n == "emg.h5") {
+      if (stopped_early) {
+        fail("holds a run stopped before its first step (summary.json: nothing computed)",
+             "a new directory; or --restart " + dir + " to start that run afresh, or --overwrite");
+      }
       fail("holds an earlier run (" + n + ")",
            "a new directory; or --overwrite to replace that run, or --restart " + dir + " to continue it");
     }
   }
 }
 
-void Simulation::check_checkpoint_scenario() const {
+// Rank 0 reads DIR/summary.json; every rank gets it (null when it is missing or not JSON).
+nlohmann::json Simulation::read_summary(const std::string& dir, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  std::string text;
+  if (rank == 0) {
+    std::ifstream in(dir + "/summary.json");
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  unsigned long size = text.size();
+  MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG, 0, comm);
+  text.resize(size);
+  MPI_Bcast(text.data(), static_cast<int>(size), MPI_CHAR, 0, comm);
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  return j.is_discarded() ? nlohmann::json() : j;
+}
+
+// What can be known of an output path before anything is created: its length, its components,
+// and what it is when it exists. Creating it and writing into it is tried by the lock.
+void Simulation::check_output_path(const std::string& dir,
+                                   const std::function<void(const std::string&, const std::string&)>& fail) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string absolute = fs::absolute(dir, ec).string();
+  if (absolute.size() + longest_output_name >= PATH_MAX) {
+    fail(fmt::format("the path is {} characters long (absolute)", absolute.size()),
+         fmt::format("at most {} characters, so that its files' names fit in PATH_MAX = {}",
+                     PATH_MAX - 1 - longest_output_name, PATH_MAX));
+  }
+  for (const auto& part : fs::path(dir)) {
+    if (part.string().size() > NAME_MAX) {
+      fail(fmt::format("a folder name of {} characters", part.string().size()),
+           fmt::format("folder names of at most NAME_MAX = {} characters", NAME_MAX));
+    }
+  }
+  // Every output file's path as passed to MPI-IO: the directory and its longest file name.
+  if (const std::string why = mpi_io_path_problem(dir + "/" + Checkpoint::file_name + ".tmp"); !why.empty()) {
+    fail("the path is too long: its files' paths (DIR/checkpoint.h5.tmp) would have " + why,
+         fmt::format("a directory path of at most {} characters as written (a shorter relative path, or a "
+                     "symbolic link, will do)",
+                     mpi_io_path_max - 18));
+  }
+  const fs::file_status link = fs::symlink_status(dir, ec);
+  if (fs::is_symlink(link) && !fs::exists(dir, ec))
+    fail("is a dangling symbolic link", "a directory or a new path");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    fail("is not a directory", "a directory or a new path");
+  if (fs::is_directory(dir, ec) && access(dir.c_str(), W_OK | X_OK) != 0)
+    fail("is not writable by this user", "a directory this user may write into");
+}
+
+void Simulation::check_checkpoint_scenario(const nlohmann::json& saved_scenario,
+                                           const std::string& source) const {
   std::map<std::string, nlohmann::json> saved, now;
-  flatten(checkpoint_.at("scenario"), "", saved);
+  flatten(saved_scenario, "", saved);
   flatten(scenario_.resolved(), "", now);
   for (const auto& [key, value] : now) {
     if (output_only_key(key)) continue;
     const auto it = saved.find(key);
     if (it == saved.end() || it->second != value) {
       scenario_.fail(key,
-                     "differs from the checkpoint in " + restart_dir_ + " (" +
+                     "differs from " + source + " (" +
                          (it == saved.end() ? std::string("not set there") : it->second.dump()) + " there, " +
                          value.dump() + " here)",
                      "the value the run started with: only output.* (but for its strides, which shape "
@@ -321,10 +378,13 @@ void Simulation::check_checkpoint_scenario() const {
   }
   for (const auto& [key, value] : saved) {
     if (!output_only_key(key) && now.find(key) == now.end()) {
-      throw InputError(scenario_.file() + ": " + key + ": set to " + value.dump() + " in the checkpoint in " +
-                       restart_dir_ + " but not here (expected the scenario the run started with)");
+      throw InputError(scenario_.file() + ": " + key + ": set to " + value.dump() + " in " + source +
+                       " but not here (expected the scenario the run started with)");
     }
   }
+}
+
+void Simulation::check_restart_end_time() const {
   const double t = checkpoint_.at("time").get<double>();
   if (run_parameters_.end_time <= t + 1e-12) {
     scenario_.fail("simulation.end_time", fmt::format("the checkpoint is at t = {:g} ms already", t),
@@ -351,14 +411,22 @@ void Simulation::read_checkpoint_loop() {
 }
 
 int Simulation::run() {
+  // The start-up phases, in order. A stop signal is agreed on between two of them: it ends the
+  // run before its first step (one message, status 75), in a state a restart continues.
+  using Phase = void (Simulation::*)();
+  const std::pair<const char*, Phase> start_up[] = {{"start", &Simulation::open_output},
+                                                    {"mesh", &Simulation::build_mesh},
+                                                    {"motor_units", &Simulation::build_motor_units},
+                                                    {"fibers", &Simulation::build_fibers},
+                                                    {"emg", &Simulation::build_emg},
+                                                    {"series", &Simulation::open_series}};
   try {
-    open_output();
-    build_mesh();
-    build_motor_units();
-    build_fibers();
-    build_emg();
-    open_series();
+    for (const auto& [name, phase] : start_up) {
+      if ((stop_signal_ = agree_on_stop(name, comm_)) != 0) return stop_before_first_step(name);
+      (this->*phase)();
+    }
     if (!restart_dir_.empty()) restore_checkpoint();
+    if ((stop_signal_ = agree_on_stop("loop", comm_)) != 0) return stop_before_first_step("loop");
     time_loop();
   } catch (const CollectiveError& e) {
     // Every rank met it at the same point (e.g. a blow-up): keep what was computed up to it.
@@ -366,6 +434,7 @@ int Simulation::run() {
     write_summary("failed");
     throw;
   } catch (const InputError&) {
+    remove_files_of_refused_run();
     throw;
   } catch (const std::exception& e) {
     // One rank's failure (I/O, a solver, memory) while others may wait in a collective call:
@@ -381,6 +450,7 @@ int Simulation::run() {
     MPI_Abort(comm_, 1);
   }
   if (stop_signal_ != 0) {
+    const StopDeferred deferred;  // a second signal must not cut the checkpoint
     write_checkpoint();
     write_summary("interrupted");
     log_->info(fmt::format(
@@ -393,6 +463,55 @@ int Simulation::run() {
   return 0;
 }
 
+// A stop before the first step: nothing was computed. A new run leaves summary.json saying so
+// (a --restart then starts it afresh, as the resume job of scripts/submit asks); a restart's
+// checkpoint and the files it continues are as they were at the stop (each output already cut
+// back to the checkpoint's count, which the next restart does again).
+int Simulation::stop_before_first_step(const std::string& phase) {
+  const StopDeferred deferred;
+  const std::string& dir = run_parameters_.directory;
+  const bool restarting = !restart_dir_.empty();
+  if (!log_) log_ = std::make_unique<RunLog>(comm_);  // prints on rank 0 (no run.log yet)
+  if (!restarting) {
+    nlohmann::json summary = {{"version", MUSCLE_EMG_VERSION},
+                              {"state", "interrupted"},
+                              {"stopped_before_first_step", true},
+                              {"stopped_in", phase},
+                              {"interrupted_by", signal_name(stop_signal_)},
+                              {"scenario_file", scenario_.file()},
+                              {"scenario", scenario_.resolved()},
+                              {"ranks", ranks_}};
+    write_json(dir + "/summary.json", summary, comm_);
+  }
+  const std::string resume = fmt::format("muscle-emg {}{} --restart {}", shell_quoted(scenario_.file()),
+                                         overrides_text_, shell_quoted(dir));
+  if (restarting) {
+    log_->info(
+        fmt::format("interrupted by {} during the restart's start-up ({}), before its first step: the "
+                    "checkpoint at t = {:g} ms is unchanged; resume with: {}",
+                    signal_name(stop_signal_), phase, checkpoint_.at("time").get<double>(), resume));
+  } else {
+    log_->info(
+        fmt::format("interrupted by {} during start-up ({}), before the first step: nothing computed; "
+                    "resume with: {} (starts the run afresh)",
+                    signal_name(stop_signal_), phase, resume));
+  }
+  return interrupted_status;
+}
+
+// An input error met after the output was opened (a firing-time file, electrodes): a new run
+// removes what it wrote, so that the next try needs no --overwrite. A restart leaves the files.
+void Simulation::remove_files_of_refused_run() {
+  if (!restart_dir_.empty() || rank_ != 0) return;
+  log_.reset();
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(run_parameters_.directory, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && run_file(entry.path()) && files_before_.count(name) == 0)
+      std::filesystem::remove(entry.path(), ec);
+  }
+}
+
 void Simulation::open_output() {
   timer_ = std::make_unique<PhaseTimer>();
   log_ = std::make_unique<RunLog>(comm_);
@@ -400,6 +519,9 @@ void Simulation::open_output() {
   const std::string& dir = run_parameters_.directory;
   if (rank_ == 0) {
     std::filesystem::create_directories(dir);
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
+      if (!overwrite_ || !run_file(entry.path())) files_before_.insert(entry.path().filename().string());
     if (overwrite_) {
       for (const auto& entry : std::filesystem::directory_iterator(dir))
         if (entry.is_regular_file() && run_file(entry.path())) std::filesystem::remove(entry.path());
@@ -414,6 +536,9 @@ void Simulation::open_output() {
                            checkpoint_.at("time").get<double>()));
   } else {
     log_->info(fmt::format("muscle-emg {}: {} on {} ranks", MUSCLE_EMG_VERSION, scenario_.file(), ranks_));
+  }
+  if (restarted_afresh_) {
+    log_->info("the run in " + dir + " was stopped before its first step (summary.json): starting it afresh");
   }
 }
 
@@ -565,6 +690,8 @@ void Simulation::flush_outputs() {
 }
 
 void Simulation::write_checkpoint() {
+  const StopDeferred deferred;  // a second signal must not cut it
+  inject_signal_faults("checkpoint", comm_);
   flush_outputs();  // the counts below are what is on disk
   auto scope = timer_->scope("output");
   nlohmann::json outputs = {{"emg", emg_ ? emg_->written_samples() : 0L},
@@ -619,7 +746,6 @@ void Simulation::time_loop() {
   log_->info(fmt::format("fibers: {} splitting, dt_0D {:g} us, dt_1D {:g} us, dt {:g} us, {} steps",
                          splitting.scheme == SplittingParameters::Scheme::strang ? "Strang" : "Godunov",
                          1e3 * splitting.dt_0d, 1e3 * splitting.dt_1d, 1e3 * dt, loop_.steps));
-  install_stop_handlers();
   start_wall_ = last_progress_wall_ = last_checkpoint_wall_ = MPI_Wtime();
   start_time_ = fibers_->time();
   const long first_step = loop_.step;
@@ -657,7 +783,7 @@ void Simulation::time_loop() {
       const double now = MPI_Wtime();
       // [0] a stop signal on any rank, [1] a progress line due, [2] a wall-clock checkpoint due,
       // [3] the steps until the next agreement (rank 0's clock decides the last three).
-      long want[4] = {static_cast<long>(stop_request), 0, 0, 0};
+      long want[4] = {static_cast<long>(stop_signal_received()), 0, 0, 0};
       if (rank_ == 0) {
         want[1] = (now - last_progress_wall_) * 1e3 >= run_parameters_.progress_interval;
         want[2] = run_parameters_.checkpoint_wall_interval > 0 &&

@@ -6,4 +6,5 @@ target_sources(muscle_emg_core PRIVATE
   grid_series.cpp
   hdf5_file.cpp
   motor_unit_record.cpp
+  output_lock.cpp
   run_report.cpp)

@@ -104,10 +104,7 @@ void Checkpoint::write(const std::string& directory, const nlohmann::json& recor
       sync_file(tmp);
       // Fault injection for the tests: die as a kill -9 would, with the new checkpoint complete
       // under its temporary name and the previous one still in place.
-      if (const char* fault = std::getenv("MUSCLE_EMG_FAULT");
-          fault && std::string(fault) == "kill-in-checkpoint") {
-        std::raise(SIGKILL);
-      }
+      if (fault_requested("kill-in-checkpoint")) std::raise(SIGKILL);
       if (std::rename(tmp.c_str(), final_path.c_str()) != 0) {
         throw RuntimeError("checkpoint: cannot rename " + tmp + " to " + final_path);
       }

@@ -157,9 +157,12 @@ std::vector<std::pair<std::string, int>> datasets_in(hid_t file, const std::stri
   hsize_t count = 0;
   H5Gget_num_objs(g, &count);
   for (hsize_t n = 0; n < count; ++n) {
-    char name[256] = {};
-    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, n, name, sizeof name, H5P_DEFAULT);
-    const hid_t set = H5Dopen2(g, name, H5P_DEFAULT);
+    const ssize_t length = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, n, nullptr, 0, H5P_DEFAULT);
+    if (length <= 0) continue;
+    std::string name(static_cast<std::size_t>(length) + 1, '\0');  // any length, no fixed buffer
+    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, n, name.data(), name.size(), H5P_DEFAULT);
+    name.resize(static_cast<std::size_t>(length));
+    const hid_t set = H5Dopen2(g, name.c_str(), H5P_DEFAULT);
     if (set < 0) continue;
     const hid_t space = H5Dget_space(set);
     hsize_t dims[2] = {0, 1};

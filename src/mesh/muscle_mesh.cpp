@@ -15,6 +15,7 @@
 
 #include "muscle_emg/scenario/scenario.hpp"
 #include "muscle_emg/util/error.hpp"
+#include "muscle_emg/util/file_paths.hpp"
 
 namespace muscle_emg {
 
@@ -35,6 +36,9 @@ void read_file_header(const ScenarioView& s, MeshParameters& p, MPI_Comm comm) {
     const std::filesystem::path beside = std::filesystem::path(where.file).parent_path() / path;
     if (std::filesystem::exists(beside)) path = beside.lexically_normal().string();
   }
+  if (const std::string why = mpi_io_path_problem(path); !why.empty())
+    s.fail("geometry.file", shown_path(path) + ": the path is too long: " + why,
+           "a shorter path (relative to the working directory, or a symbolic link)");
   try {
     p.file = MeshFileHeader::read(path, comm);
   } catch (const MeshFileError& e) {

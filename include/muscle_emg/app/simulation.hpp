@@ -5,9 +5,11 @@
 
 #include <mpi.h>
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "muscle_emg/app/command_line.hpp"
@@ -17,6 +19,7 @@
 #include "muscle_emg/fiber/stimulation.hpp"
 #include "muscle_emg/io/fiber_probes.hpp"
 #include "muscle_emg/io/grid_series.hpp"
+#include "muscle_emg/io/output_lock.hpp"
 #include "muscle_emg/mesh/muscle_mesh.hpp"
 #include "muscle_emg/motor/motor_unit_stimulation.hpp"
 #include "muscle_emg/motor/motor_units.hpp"
@@ -82,14 +85,16 @@ struct LoopState {
 /// phase, outputs, probes) owned here, built in named phases by run().
 class Simulation {
  public:
-  /// Exit status of a run stopped by SIGTERM, SIGUSR1 or SIGINT after writing its checkpoint
+  /// Exit status of a run stopped by SIGTERM, SIGUSR1, SIGHUP or SIGINT after writing its checkpoint
+  /// (or before its first step, with summary.json saying so)
   /// (EX_TEMPFAIL: try again, with --restart).
   static constexpr int interrupted_status = 75;
 
   /// Collective. Loads and validates the scenario (throws InputError), plans the decomposition,
   /// checks the output directory (an earlier run there needs --overwrite or --restart) and, with
   /// --restart, that the checkpoint there was written by the same physics and discretization.
-  /// Creates nothing on disk.
+  /// Takes the output directory's lock (creating the directory); writes nothing else, and a
+  /// refusal removes the lock and the folders it created.
   Simulation(const CommandLine& command_line, MPI_Comm comm);
   ~Simulation();
 
@@ -116,7 +121,13 @@ class Simulation {
 
   // Checkpoint/restart and what a stopped run leaves.
   void check_output_directory(const CommandLine& command_line);
-  void check_checkpoint_scenario() const;
+  static void check_output_path(const std::string& dir,
+                                const std::function<void(const std::string&, const std::string&)>& fail);
+  static nlohmann::json read_summary(const std::string& dir, MPI_Comm comm);
+  void check_checkpoint_scenario(const nlohmann::json& saved_scenario, const std::string& source) const;
+  void check_restart_end_time() const;
+  int stop_before_first_step(const std::string& phase);
+  void remove_files_of_refused_run();
   void read_checkpoint_loop();
   void restore_checkpoint();
   void write_checkpoint();
@@ -131,6 +142,7 @@ class Simulation {
   void write_output(double t);
 
   MPI_Comm comm_;
+  std::unique_ptr<OutputLock> lock_;  // one run per output directory; released after every part below
   Scenario scenario_;
   MeshParameters mesh_parameters_;
   RunParameters run_parameters_;
@@ -141,13 +153,15 @@ class Simulation {
   FiberOutputStride fiber_stride_;  // output.fiber_stride, output.node_stride
   int ranks_ = 1;
   int rank_ = 0;
-  bool overwrite_ = false;           // --overwrite: clear the earlier run's files first
-  std::string restart_dir_;          // --restart DIR, empty for a new run
-  std::string overrides_text_;       // " --set k=v ..." as given, for the resume line
-  nlohmann::json checkpoint_;        // the record of the checkpoint resumed from
-  double start_wall_ = 0.0;          // MPI_Wtime at the start of the time loop [s]
-  double start_time_ = 0.0;          // simulated time at the start of the time loop [ms]
-  double last_progress_wall_ = 0.0;  // [s]
+  bool overwrite_ = false;              // --overwrite: clear the earlier run's files first
+  bool restarted_afresh_ = false;       // --restart of a run stopped before its first step
+  std::set<std::string> files_before_;  // rank 0: the directory's entries before this run wrote
+  std::string restart_dir_;             // --restart DIR, empty for a new run
+  std::string overrides_text_;          // " --set k=v ..." as given, for the resume line
+  nlohmann::json checkpoint_;           // the record of the checkpoint resumed from
+  double start_wall_ = 0.0;             // MPI_Wtime at the start of the time loop [s]
+  double start_time_ = 0.0;             // simulated time at the start of the time loop [ms]
+  double last_progress_wall_ = 0.0;     // [s]
   double last_checkpoint_wall_ = 0.0;
   int stop_signal_ = 0;  // the signal that stopped the run, 0 when none
   Decomposition decomposition_;

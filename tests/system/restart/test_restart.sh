@@ -10,22 +10,12 @@
 # - the firing record survives a restart: the warning that no fiber fired is right after it;
 # - a restart with other physics is a located error (exit 2); output settings may change;
 # - a rerun into an earlier run's directory is refused unless --overwrite.
-set -uo pipefail
-bin=$1 src=$2 work=$3
 here=$(cd "$(dirname "$0")" && pwd)
-py=/usr/bin/python3
-rm -rf "$work" && mkdir -p "$work" && cd "$work"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
-export OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
-ok() { echo "ok   $*"; }
+source "$here/../../support/system_test.sh"
 
 # A small motor-unit run with every output: 7 x 7 fibers, 30 units, probes, needle and grid.
-args=("$src/inputs/demo.yaml" --set simulation.end_time=8 --set fibers.count_x=7 --set fibers.count_y=7
-  --set geometry.width=0.18cm --set geometry.height=0.18cm --set output.interval=0.1ms --set volume.dt=0.25ms
-  --set "fiber.probes=[{i: 3, j: 3, position: 0.5}, {i: 0, j: 6, position: 0.9}]"
-  --set electrodes.grids[0].columns=2 --set progress.interval=1s)
+args=("${small_run[@]}" --set simulation.end_time=8
+  --set "fiber.probes=[{i: 3, j: 3, position: 0.5}, {i: 0, j: 6, position: 0.9}]" --set progress.interval=1s)
 launch1=("$bin") launch2=(mpirun -n 2 "$bin")
 run1() { "${launch1[@]}" "${args[@]}" "$@"; }
 run2() { "${launch2[@]}" "${args[@]}" "$@"; }
