@@ -3,9 +3,10 @@
 #   job.sh SCENARIO.yaml [muscle-emg options: --set k=v ... --output DIR --restart DIR]
 # - The executable is MUSCLE_EMG_ROOT/build/bin/muscle-emg (or MUSCLE_EMG_ROOT/bin/muscle-emg,
 #   or muscle-emg on PATH), whatever folder the scenario is in.
-# - Without --output or --restart the output goes to a new folder named for the scenario and the
-#   job (SCENARIO-JOBID under output/): a job never writes into an earlier run's folder (and
-#   muscle-emg itself refuses one unless --restart or --overwrite is given).
+# - Without --output or --restart the output goes to the scenario's output.directory (or a
+#   --set output.directory=...), else to a new folder named for the scenario and the job
+#   (SCENARIO-JOBID under output/); muscle-emg refuses a folder holding an earlier run unless
+#   --restart or --overwrite is given, and one another run is writing into.
 # - Ranks start with srun --mpi=pmix (Debian's Open MPI has PMIx only), block placement: the
 #   ranks of one fiber are consecutive, so they share a node.
 # - SIGTERM (scancel, time limit) and SIGUSR1 (--signal=USR1@N) reach the ranks through srun:
@@ -38,9 +39,21 @@ for ((i = 0; i < ${#args[@]}; i++)); do
   esac
 done
 if [ -z "$output" ] && [ -z "$restart" ]; then
-  name=$(basename "$scenario")
-  output=output/${name%.*}-${SLURM_JOB_ID:-$$}
-  args+=(--output "$output")
+  # The scenario's own output.directory (or a --set of it) is where the run writes; without one,
+  # a new folder named for the scenario and the job.
+  for a in "${args[@]}"; do
+    case $a in output.directory=*) output=${a#output.directory=} ;; esac
+  done
+  if [ -z "$output" ]; then
+    output=$(/usr/bin/python3 -c 'import sys, yaml
+d = yaml.safe_load(open(sys.argv[1])) or {}
+print(((d.get("output") or {}) if isinstance(d, dict) else {}).get("directory") or "")' "$scenario" 2>/dev/null || true)
+  fi
+  if [ -z "$output" ]; then
+    name=$(basename "$scenario")
+    output=output/${name%.*}-${SLURM_JOB_ID:-$$}
+    args+=(--output "$output")
+  fi
 fi
 run_dir=${restart:-$output}
 

@@ -39,12 +39,18 @@ std::string first_key_in(const ParameterRegistry& registry, const std::string& s
 std::string closest_key(const ParameterRegistry& registry, const std::string& path) {
   std::string best;
   std::size_t best_d = 4;  // suggest only near misses
-  for (const auto& k : registry.keys()) {
-    const std::size_t d = edit_distance(k.path, path);
+  auto consider = [&](const std::string& candidate) {
+    const std::size_t d = edit_distance(candidate, path);
     if (d < best_d) {
       best_d = d;
-      best = k.path;
+      best = candidate;
     }
+  };
+  for (const auto& k : registry.keys()) {
+    consider(k.path);
+    // and its sections ("motor_unit" is a near miss of the section motor_units, not of a key)
+    for (auto dot = k.path.find('.'); dot != std::string::npos; dot = k.path.find('.', dot + 1))
+      consider(k.path.substr(0, dot));
   }
   return best;
 }
@@ -236,6 +242,12 @@ std::vector<ScenarioView> ScenarioView::records(const std::string& key) const {
   return out;
 }
 
+// True when `path` is `p` or lies inside it (a key of its section, an item of its list).
+static bool within(const std::string& path, const std::string& p) {
+  return path == p || (path.size() > p.size() && path.compare(0, p.size(), p) == 0 &&
+                       (path[p.size()] == '.' || path[p.size()] == '['));
+}
+
 SourceLocation ScenarioView::location(const std::string& key) const {
   // The deepest part of the key's path that exists in the tree.
   YAML::Node n = node_;
@@ -249,13 +261,33 @@ SourceLocation ScenarioView::location(const std::string& key) const {
 }
 
 void ScenarioView::fail(const std::string& key, const std::string& what, const std::string& expected) const {
-  throw InputError(location(key), path(key), what, expected);
+  // A check of a list item's keys together (a grid too wide for its face): when --set changed a
+  // key beside this one in the item, and this one is the file's, the --set made it wrong.
+  throw InputError(owner_->override_beside(path(key)).value_or(location(key)), path(key), what, expected);
+}
+
+std::optional<SourceLocation> Scenario::override_beside(const std::string& path) const {
+  const auto dot = path.rfind('.');
+  const std::string parent = dot == std::string::npos ? "" : path.substr(0, dot + 1);
+  // Only within a list item (an electrode grid, a stimulus): the keys of one record describe
+  // one thing together; a section's keys are checked together with their own locations.
+  if (parent.size() < 2 || parent[parent.size() - 2] != ']') return std::nullopt;
+  std::optional<SourceLocation> found;
+  for (const auto& [p, loc] : override_locations_) {
+    if (within(path, p)) return std::nullopt;  // its own override is located already
+    if (p.compare(0, parent.size(), parent) == 0 && p.find('.', parent.size()) == std::string::npos &&
+        (!found || loc.line > found->line))
+      found = loc;
+  }
+  return found;
 }
 
 void ScenarioView::check_readable_file(const std::string& key) const {
   const std::string file = string(key);
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) fail(key, "'" + file + "' is a directory", "a file");
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec))
+    fail(key, "'" + file + "' is not a regular file (a device or a pipe, read without end)", "a file");
   if (!std::ifstream(file)) {
     fail(key, "cannot read '" + file + "'",
          "a readable file (a relative path starts at the working directory)");
@@ -322,7 +354,11 @@ Scenario Scenario::from_text(const std::string& text, const std::string& name,
 
 SourceLocation Scenario::location_of(const YAML::Node& node, const std::string& path) const {
   for (const auto& [p, loc] : override_locations_) {
-    if (path == p || path.compare(0, p.size() + 1, p + ".") == 0) return loc;
+    if (!within(path, p)) continue;
+    // A node inside a one-line --set value: its column in the argument.
+    SourceLocation here = loc;
+    if (!node.Mark().is_null() && node.Mark().line == 0) here.column += node.Mark().column;
+    return here;
   }
   for (const auto& [p, loc] : override_locations_) {  // a section that only an override created
     if (node.Mark().is_null() && !path.empty() && p.compare(0, path.size() + 1, path + ".") == 0) return loc;
@@ -352,9 +388,14 @@ void Scenario::apply_override(const std::string& text, int index) {
   }
   YAML::Node parsed;
   try {
-    parsed = YAML::Load(value);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(value);
+    if (documents.size() > 1) {  // yaml-cpp's Load would keep the first and drop the rest silently
+      throw InputError(where, path, "the value holds a second YAML document ('---')", "one value");
+    }
+    if (!documents.empty()) parsed = documents.front();
   } catch (const YAML::Exception& e) {
-    throw InputError(where, path, "value is not valid YAML: " + e.msg);
+    throw InputError(SourceLocation{"--set", index, where.column + (e.mark.is_null() ? 0 : e.mark.column)},
+                     path, "value is not valid YAML: " + e.msg);
   }
   // Walk to the parent map, creating sections and stepping into list items ("a.list[2].b").
   YAML::Node n = root_;
@@ -442,6 +483,12 @@ void Scenario::validate_value(const YAML::Node& node, const KeySpec& spec, const
       v = static_cast<double>(iv);
     } else {
       std::string why;
+      // A bare length is ambiguous (`thickness: 4`: cm or mm?): it needs its unit, but for 0.
+      if (spec.dimension == Dimension::length && parse_quantity(n.Scalar(), Dimension::none) &&
+          *parse_quantity(n.Scalar(), Dimension::none) != 0.0) {
+        throw InputError(here, path, "'" + n.Scalar() + "' has no unit",
+                         "a length with its unit: write " + n.Scalar() + " cm or " + n.Scalar() + " mm");
+      }
       const auto q = parse_quantity(n.Scalar(), spec.dimension, &why);
       if (!q) {
         const std::string units = accepted_units(spec.dimension);

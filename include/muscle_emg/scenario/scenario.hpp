@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,9 @@ class Scenario : public ScenarioView {
   void validate_map(const YAML::Node& map, const std::string& prefix, const std::string& spec_prefix) const;
   void validate_value(const YAML::Node& node, const KeySpec& spec, const std::string& path) const;
   SourceLocation location_of(const YAML::Node& node, const std::string& path) const;
+  /// The --set that changed a key beside `path` (in the same section or list item) when `path`
+  /// itself was not set by one: where a check of keys together is located.
+  std::optional<SourceLocation> override_beside(const std::string& path) const;
 
   std::string file_;
   const ParameterRegistry* registry_;

@@ -53,10 +53,10 @@ TEST_CASE("values, defaults and units", "[scenario]") {
   CHECK(s.integer("fibers.count_x") == 10);
   CHECK(s.boolean("output.fibers"));
   CHECK(s.string("geometry.shape") == "cuboid");
-  CHECK(Scenario::from_text("geometry: {length: 1}\noutput: {directory: }\n", "s.yaml", {}, r)
+  CHECK(Scenario::from_text("geometry: {length: 1 cm}\noutput: {directory: }\n", "s.yaml", {}, r)
             .string("output.directory")
             .empty());
-  CHECK(Scenario::from_text("geometry: {length: 1}\n", "s.yaml", {"output.directory="}, r)
+  CHECK(Scenario::from_text("geometry: {length: 1 cm}\n", "s.yaml", {"output.directory="}, r)
             .string("output.directory")
             .empty());
   CHECK_FALSE(s.given("geometry.shape"));
@@ -157,8 +157,8 @@ TEST_CASE("numbers must be finite, integers must not wrap", "[scenario]") {
     CHECK_THAT(error_of(ok, {std::string("time.dt=") + v}),
                Contains("--set:1:9: time.dt: '" + std::string(v) + "': not a finite number"));
   }
-  CHECK_THAT(error_of(ok + "probe:\n  positions: [1, .inf]\n"),
-             Contains("s.yaml:4:18: probe.positions: '.inf': not a finite number"));
+  CHECK_THAT(error_of(ok + "probe:\n  positions: [1 cm, .inf]\n"),
+             Contains("s.yaml:4:21: probe.positions: '.inf': not a finite number"));
   // 12884901901 is 2^33 + 13: it must not become 13 fibers.
   CHECK(error_of(ok, {"fibers.count_x=12884901901"}) ==
         "--set:1:16: fibers.count_x: '12884901901' is out of range (expected in [2, 1000])");
@@ -201,6 +201,33 @@ TEST_CASE("hints: a percentage written as a plain number, and list items named a
         "--set:1:1: fiber.stimuli[0].tme: unknown key (expected 'fiber.stimuli[0].time'?)");
   CHECK(error_of(ok, {"geometry=3"}) ==
         "--set:1:1: geometry: is a section, not a key (expected a key in it, e.g. geometry.shape)");
+}
+
+TEST_CASE("a bare length is refused with its units; a section typo is hinted", "[scenario]") {
+  CHECK(
+      error_of("geometry:\n  length: 4\n") ==
+      "s.yaml:2:11: geometry.length: '4' has no unit (expected a length with its unit: write 4 cm or 4 mm)");
+  CHECK_THAT(error_of("geometry:\n  length: 2 cm\n", {"geometry.length=0.5"}),
+             Contains("--set:1:17: geometry.length: '0.5' has no unit"));
+  CHECK_THAT(error_of("geometry:\n  length: 2 cm\nprobe:\n  positions: [1 cm, 2]\n"),
+             Contains("s.yaml:4:21: probe.positions: '2' has no unit"));
+  CHECK_THAT(error_of("geometry:\n  length: 2 cm\nprobe:\n  positions: [0, 1 mm]\n"), Equals(""));  // 0 is 0
+  CHECK_THAT(error_of("geometry:\n  length: 2 cm\ntime:\n  dt: 2\n"), Equals(""));  // a bare time is in ms
+  CHECK(error_of("geometry:\n  length: 2 cm\ngeometri:\n  shape: cuboid\n") ==
+        "s.yaml:3:1: geometri: unknown key (expected 'geometry'?)");
+}
+
+TEST_CASE("the errors of a --set are located in its argument", "[scenario]") {
+  const std::string ok = "geometry:\n  length: 2 cm\nfiber:\n  stimuli:\n    - {time: 1, amplitude: 3}\n";
+  // the bad item of a list, at its column in the argument
+  CHECK_THAT(error_of(ok, {"time.dt=1 ms", "probe.positions=[1 cm, x]"}),
+             Contains("--set:2:24: probe.positions: 'x': not a number"));
+  // a bad key of a list item given whole by --set
+  CHECK_THAT(error_of(ok, {"fiber.stimuli=[{time: 1}, {time: -2}]"}),
+             Contains("--set:1:34: fiber.stimuli[1].time: '-2' is out of range"));
+  // a second YAML document in a value is refused, not dropped
+  CHECK_THAT(error_of(ok, {"time.dt=1 ms\n---\n2 ms"}),
+             Contains("--set:1:9: time.dt: the value holds a second YAML document"));
 }
 
 TEST_CASE("files a scenario names are checked before the run", "[scenario]") {
