@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -13,6 +14,11 @@ namespace muscle_emg {
 namespace {
 
 std::ifstream open_input(const std::string& path, const char* what) {
+  std::error_code ec;
+  // A device or a FIFO (/dev/zero, a pipe) would be read without end.
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": the " + std::string(what) +
+                     " file is not a regular file (a directory, device or pipe)");
   std::ifstream in(path);
   if (!in) throw InputError("cannot read the " + std::string(what) + " file '" + path + "'");
   return in;
@@ -20,6 +26,10 @@ std::ifstream open_input(const std::string& path, const char* what) {
 
 [[noreturn]] void fail_at(const std::string& path, long line, const std::string& what) {
   throw InputError(path + ":" + std::to_string(line) + ": " + what);
+}
+
+std::string fmt_fields(std::size_t n) {
+  return n == 1 ? std::string("one field") : std::to_string(n) + " fields";
 }
 
 }  // namespace
@@ -150,41 +160,71 @@ std::vector<int> read_fiber_distribution(const std::string& path, const FiberCol
 
 // ---------------------------------------------------------------- CSV of (mu, time)
 
+// The firing CSV's one format (docs/motor_units.md): lines `mu,time`, a 0-based MU index and a
+// finite time >= 0 in ms, comma-separated (spaces around the fields allowed); blank lines and
+// `#` comments skipped; at most one header line before the first firing, which must not begin
+// with a number; at least one firing. Each bad line is an error FILE:LINE: what is wrong.
 FiringTimes read_firing_csv(const std::string& path, int mu_count, double end_time) {
   std::ifstream in = open_input(path, "firing CSV");
   FiringTimes times(static_cast<std::size_t>(mu_count));
+  const std::string expected = " (expected 'mu,time': a 0-based MU index and a time in ms, e.g. '3,12.5')";
   std::string line;
-  long number = 0;
+  long number = 0, firings = 0;
   bool header_allowed = true;
   while (std::getline(in, line)) {
     ++number;
+    if (line.size() > 4096) fail_at(path, number, "a line of more than 4096 characters" + expected);
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream fields(line);
-    std::string mu_text, time_text, extra;
-    fields >> mu_text >> time_text;
-    char* end_mu = nullptr;
-    char* end_t = nullptr;
-    const long mu = std::strtol(mu_text.c_str(), &end_mu, 10);
-    const double t = std::strtod(time_text.c_str(), &end_t);
-    const bool numeric = end_mu != mu_text.c_str() && *end_mu == '\0' && !time_text.empty() && *end_t == '\0';
-    if (!numeric) {
-      if (header_allowed) {
-        header_allowed = false;
-        continue;
-      }
-      fail_at(path, number, "'" + line + "' is not 'mu,time' (expected a 0-based MU index and a time in ms)");
+    if (line.find(';') != std::string::npos)
+      fail_at(path, number,
+              "fields separated by ';'" + std::string(" (expected ',': 'mu,time', e.g. '3,12.5')"));
+    std::vector<std::string> fields;
+    std::stringstream split(line);
+    for (std::string field; std::getline(split, field, ',');) {
+      const auto b = field.find_first_not_of(" \t\r"), e = field.find_last_not_of(" \t\r");
+      fields.push_back(b == std::string::npos ? "" : field.substr(b, e - b + 1));
+    }
+    auto is_number = [](const std::string& text) {
+      char* end = nullptr;
+      std::strtod(text.c_str(), &end);
+      return !text.empty() && end != text.c_str();
+    };
+    if (header_allowed && !fields.empty() && !is_number(fields[0])) {  // a header: `mu,time_ms`
+      header_allowed = false;
+      continue;
     }
     header_allowed = false;
-    if (fields >> extra) fail_at(path, number, "more than two fields (expected 'mu,time')");
+    if (fields.size() != 2) {
+      fail_at(path, number, fmt_fields(fields.size()) + expected);
+    }
+    char* end_mu = nullptr;
+    char* end_t = nullptr;
+    const long mu = std::strtol(fields[0].c_str(), &end_mu, 10);
+    const double t = std::strtod(fields[1].c_str(), &end_t);
+    if (fields[0].empty() || *end_mu != '\0')
+      fail_at(path, number, "'" + fields[0] + "' is not an MU index" + expected);
+    if (fields[1].empty() || *end_t != '\0') {
+      const bool unit = end_t != fields[1].c_str();  // "12.5 ms": a number and more
+      fail_at(
+          path, number,
+          "'" + fields[1] + "' is not a time" +
+              (unit ? std::string(" (expected a bare number in ms: the column's unit is ms, write no unit)")
+                    : expected));
+    }
+    if (!std::isfinite(t)) fail_at(path, number, "'" + fields[1] + "' is not a finite time" + expected);
     if (mu < 0 || mu >= mu_count) {
       fail_at(path, number,
               "MU " + std::to_string(mu) + " outside 0.." + std::to_string(mu_count - 1) +
                   " (expected a 0-based index below motor_units.count)");
     }
     if (!(t >= 0.0)) fail_at(path, number, "negative firing time (expected a time >= 0 ms)");
+    ++firings;
     if (t < end_time) times[static_cast<std::size_t>(mu)].push_back(t);
+  }
+  if (firings == 0) {
+    throw InputError(path + ": no firing in it (" + std::to_string(number) +
+                     " lines of header, comments or blanks; expected lines 'mu,time', e.g. '3,12.5')");
   }
   for (auto& v : times) std::sort(v.begin(), v.end());
   return times;

@@ -113,3 +113,42 @@ TEST_CASE("the firing CSV round-trips MU indices and times", "[motor]") {
   CHECK_THROWS_AS(read_firing_csv(data + "firings_sample.csv", 2, 200.0), InputError);  // MU 2 of 2
   CHECK_THROWS_AS(read_firing_csv(temporary("bad.csv", "mu,time\n1,2\nx,3\n"), 3, 10.0), InputError);
 }
+
+namespace {
+// The message of the InputError reading TEXT as a firing CSV of 3 MUs raises, "" when none.
+std::string csv_error(const std::string& name, const std::string& text) {
+  try {
+    read_firing_csv(temporary(name, text), 3, 100.0);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("a bad line of a firing CSV is located FILE:LINE with what is wrong", "[motor]") {
+  using Catch::Matchers::Contains;
+  using Catch::Matchers::EndsWith;
+  CHECK_THAT(csv_error("semi.csv", "mu;time\n0;1.5\n"), Contains("semi.csv:1: fields separated by ';'"));
+  CHECK_THAT(csv_error("unit.csv", "0,1.5 ms\n1,2\n"),
+             Contains("unit.csv:1: '1.5 ms' is not a time (expected a bare number in ms"));
+  CHECK_THAT(csv_error("inf.csv", "mu,time\n0,1\n1,inf\n"),
+             Contains("inf.csv:3: 'inf' is not a finite time"));
+  CHECK_THAT(csv_error("nan.csv", "0,nan\n"), Contains("nan.csv:1: 'nan' is not a finite time"));
+  CHECK_THAT(csv_error("three.csv", "0,1,2\n"), Contains("three.csv:1: 3 fields"));
+  CHECK_THAT(csv_error("one.csv", "mu,time\n5\n"), Contains("one.csv:2: one field"));
+  CHECK_THAT(csv_error("header.csv", "# firings\nmu,time_ms\n\n"),
+             EndsWith("header.csv: no firing in it (3 lines of header, comments or blanks; expected lines "
+                      "'mu,time', e.g. '3,12.5')"));
+  CHECK_THAT(csv_error("two_headers.csv", "mu,time\nmu,time\n0,1\n"),
+             Contains("two_headers.csv:2: 'mu' is not an MU index"));
+  CHECK_THAT(csv_error("spaces.csv", "mu , time\n 0 , 1.5 \n2,3\n"), Contains(""));
+  CHECK(csv_error("spaces.csv", "mu , time\n 0 , 1.5 \n2,3\n").empty());
+  // A device is read without end: refused before it is opened.
+  try {
+    read_firing_csv("/dev/zero", 3, 100.0);
+    FAIL("/dev/zero was accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("/dev/zero: the firing CSV file is not a regular file"));
+  }
+}
