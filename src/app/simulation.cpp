@@ -20,6 +20,7 @@
 #include "muscle_emg/io/checkpoint.hpp"
 #include "muscle_emg/io/emg_file.hpp"
 #include "muscle_emg/io/grid_series.hpp"
+#include "muscle_emg/io/hdf5_file.hpp"
 #include "muscle_emg/io/motor_unit_record.hpp"
 #include "muscle_emg/io/output_lock.hpp"
 #include "muscle_emg/io/run_report.hpp"
@@ -46,7 +47,8 @@ void RunParameters::declare(ParameterRegistry& r) {
   r.boolean("output.gates", false, "Write the gating states m, h, n into fibers.h5 beside Vm.");
   r.real("checkpoint.interval", Dimension::time, 0.0, Range::non_negative(3.6e6),
          "Simulated time between checkpoints (DIR/checkpoint.h5, each replacing the last); 0: only when a "
-         "signal (SIGTERM, SIGUSR1, SIGHUP, SIGINT) stops the run. At most 1 h, the longest simulation.end_time, and "
+         "signal (SIGTERM, SIGUSR1, SIGHUP, SIGINT) stops the run. At most 1 h, the longest "
+         "simulation.end_time, and "
          "at most 10^4 checkpoints per run (each writes every fiber's state).");
   r.real("checkpoint.wall_interval", Dimension::time, 0.0, Range::non_negative(8.64e7),
          "Wall-clock time between checkpoints, e.g. 1800 s; 0: none. At most a day, longer than batch jobs "
@@ -287,9 +289,24 @@ void Simulation::check_output_directory(const CommandLine& command_line) {
       return;
     }
     checkpoint_ = Checkpoint::read_record(dir, comm_);
+    check_checkpoint_format();
     check_checkpoint_scenario(checkpoint_.at("scenario"), "the checkpoint in " + restart_dir_);
     check_restart_end_time();
+    if (summary.is_object() && summary.value("state", "") == "completed" &&
+        summary.contains("simulated_until")) {
+      // A finished run's files never change: only a longer simulation.end_time continues it.
+      const double done = summary.at("simulated_until").get<double>();
+      if (run_parameters_.end_time <= done + 0.5 * fiber_parameters_.splitting.dt_splitting) {
+        scenario_.fail(
+            "simulation.end_time",
+            fmt::format("the run in {} is complete (t = {:g} ms, summary.json); a restart would only "
+                        "rewrite its files",
+                        shown_path(dir), done),
+            fmt::format("an end time beyond {:g} ms to extend it, or --overwrite to run it anew", done));
+      }
+    }
     read_checkpoint_loop();
+    check_checkpoint_outputs();
     return;
   }
   if (overwrite_ || !fs::is_directory(dir)) return;
@@ -390,6 +407,72 @@ void Simulation::check_restart_end_time() const {
     scenario_.fail("simulation.end_time", fmt::format("the checkpoint is at t = {:g} ms already", t),
                    "an end time after the checkpoint's");
   }
+}
+
+// The record's format, and counters that can be: time = steps x dt, within the run.
+void Simulation::check_checkpoint_format() const {
+  const std::string where =
+      "--restart: " + shown_path(run_parameters_.directory) + "/" + Checkpoint::file_name;
+  const nlohmann::json& format = checkpoint_.at("format");
+  if (!format.is_number_integer() || format.get<long>() != 1) {
+    throw InputError(where + ": the checkpoint's record has format " + format.dump() +
+                     " (expected format 1, which this build writes and reads)");
+  }
+  for (const char* key : {"scenario", "time", "loop", "outputs"}) {
+    if (!checkpoint_.contains(key))
+      throw InputError(where + ": the checkpoint's record has no '" + key + "' (expected a complete record)");
+  }
+  if (!checkpoint_.at("time").is_number() || !std::isfinite(checkpoint_.at("time").get<double>()) ||
+      checkpoint_.at("time").get<double>() < 0) {
+    throw InputError(where + ": the checkpoint's time " + checkpoint_.at("time").dump() +
+                     " is not a time (expected a finite time >= 0 ms)");
+  }
+}
+
+// Every output the checkpoint continues is there and holds at least what the record counts (a
+// restart cuts each back to that count: a file missing or shorter would be cut into or recreated
+// half, ending in MPI_Abort). Rank 0 looks; every rank gets its verdict. Touches nothing.
+void Simulation::check_checkpoint_outputs() const {
+  const std::string& dir = run_parameters_.directory;
+  const std::string where = "--restart: " + shown_path(dir) + "/" + Checkpoint::file_name;
+  std::string problem;
+  if (rank_ == 0) {
+    const double dt = fiber_parameters_.splitting.dt_splitting, t = checkpoint_.at("time").get<double>();
+    if (loop_.step < 0 || loop_.step > loop_.steps ||
+        std::abs(static_cast<double>(loop_.step) * dt - t) > 1e-6 * dt + 1e-9) {
+      problem = fmt::format(
+          "{}: its counters do not fit this scenario: step {} of {} at t = {:g} ms with dt {:g} us "
+          "(expected step x dt = t, step <= steps)",
+          where, loop_.step, loop_.steps, t, 1e3 * dt);
+    }
+    const nlohmann::json& outputs = checkpoint_.at("outputs");
+    for (const auto& [name, count] : outputs.items()) {
+      if (!problem.empty()) break;
+      if (!count.is_number_integer() || count.get<long>() < 0) {
+        problem = where + ": outputs." + name + " is " + count.dump() + " (expected a count >= 0)";
+        break;
+      }
+      if (count.get<long>() == 0) continue;
+      const std::string file = dir + "/" + name + ".h5";
+      const long held = Hdf5File::series_length(file, "/time");
+      if (held < 0) {
+        problem = fmt::format(
+            "{}: the checkpoint continues {} ({} steps), which is missing or unreadable (expected "
+            "the files of the run the checkpoint belongs to; --overwrite runs it anew)",
+            where, shown_path(file), count.get<long>());
+      } else if (held < count.get<long>()) {
+        problem = fmt::format(
+            "{}: the checkpoint counts {} steps of {}, which holds {} (expected a file of the run "
+            "the checkpoint belongs to, at least as long)",
+            where, count.get<long>(), shown_path(file), held);
+      }
+    }
+  }
+  unsigned long size = problem.size();
+  MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG, 0, comm_);
+  problem.resize(size);
+  MPI_Bcast(problem.data(), static_cast<int>(size), MPI_CHAR, 0, comm_);
+  if (!problem.empty()) throw InputError(problem);
 }
 
 // The checkpoint's loop counters and firing record, checked against this mesh before any output.

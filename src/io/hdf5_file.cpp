@@ -1,5 +1,7 @@
 #include "muscle_emg/io/hdf5_file.hpp"
 
+#include <filesystem>
+
 #include <algorithm>
 
 #include "muscle_emg/mesh/muscle_mesh.hpp"
@@ -27,6 +29,23 @@ Hdf5ErrorsSilenced::Hdf5ErrorsSilenced() {
 }
 
 Hdf5ErrorsSilenced::~Hdf5ErrorsSilenced() { H5Eset_auto2(H5E_DEFAULT, function_, data_); }
+
+long Hdf5File::series_length(const std::string& path, const std::string& dataset) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return -1;
+  const Hdf5ErrorsSilenced quiet;
+  const Hdf5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file.valid()) return -1;
+  const Hdf5Handle set(H5Dopen2(file.get(), dataset.c_str(), H5P_DEFAULT));
+  if (!set.valid()) return -1;
+  const Hdf5Handle space(H5Dget_space(set.get()));
+  hsize_t dims[8] = {};
+  if (!space.valid() || H5Sget_simple_extent_ndims(space.get()) < 1 ||
+      H5Sget_simple_extent_ndims(space.get()) > 8 ||
+      H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0)
+    return -1;
+  return static_cast<long>(dims[0]);
+}
 
 namespace {
 const auto& check = hdf5_check;

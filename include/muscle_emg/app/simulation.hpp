@@ -126,6 +126,8 @@ class Simulation {
   static nlohmann::json read_summary(const std::string& dir, MPI_Comm comm);
   void check_checkpoint_scenario(const nlohmann::json& saved_scenario, const std::string& source) const;
   void check_restart_end_time() const;
+  void check_checkpoint_format() const;
+  void check_checkpoint_outputs() const;
   int stop_before_first_step(const std::string& phase);
   void remove_files_of_refused_run();
   void read_checkpoint_loop();

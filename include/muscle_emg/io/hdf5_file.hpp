@@ -82,6 +82,10 @@ class Hdf5File {
 
   hid_t id() const { return file_.get(); }
 
+  /// Not collective (one rank opens the file serially, read-only). The number of rows of the
+  /// dataset `dataset` in `path`, or -1 when the file, or the dataset, is missing or unreadable.
+  static long series_length(const std::string& path, const std::string& dataset);
+
   /// Collective. Writes `data` (the box's nodes in local order i, j, k fastest to slowest,
   /// `components` values each) into dataset `path` of shape [Nx Ny Nz, components]
   /// (components == 1: shape [Nx Ny Nz]). Missing groups on the path are created.

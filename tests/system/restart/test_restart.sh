@@ -69,7 +69,14 @@ interrupt 2 usr1 USR1 ref2
 for delay in 0.3 1.1 2.3; do
   signal_run 1 kill_$delay 1ms KILL $delay
   $py "$here/check_readable.py" kill_$delay || fail "kill -9 after $delay s left unreadable files"
-  resume 1 kill_$delay ref1
+  if grep -q '"state": "completed"' kill_$delay/summary.json 2>/dev/null; then
+    # On a loaded machine the run may end before the kill: a restart of a finished run is refused.
+    err=$(run1 --restart kill_$delay 2>&1 >/dev/null)
+    [[ $? -eq 2 && "$err" == *"is complete"* ]] || fail "restart of the completed kill_$delay: $err"
+    $py "$here/compare_runs.py" ref1 kill_$delay || fail "kill_$delay (completed) differs from ref1"
+  else
+    resume 1 kill_$delay ref1
+  fi
 done
 
 # kill -9 inside the second checkpoint's write: the first stays and resumes.
