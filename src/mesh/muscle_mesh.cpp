@@ -32,10 +32,16 @@ void read_file_header(const ScenarioView& s, MeshParameters& p, MPI_Comm comm) {
     s.fail("geometry.file", "geometry.shape is file but no file is given", "the path of a mesh file");
   // A relative path is the scenario file's directory's first, then the working directory's.
   const SourceLocation where = s.location("geometry.file");
-  if (std::filesystem::path(path).is_relative() && std::filesystem::is_regular_file(where.file)) {
+  std::error_code ec;
+  if (std::filesystem::path(path).is_relative() && std::filesystem::is_regular_file(where.file, ec)) {
     const std::filesystem::path beside = std::filesystem::path(where.file).parent_path() / path;
-    if (std::filesystem::exists(beside)) path = beside.lexically_normal().string();
+    if (std::filesystem::exists(beside, ec)) path = beside.lexically_normal().string();
   }
+  // A symbolic link loop, a path through a file, no permission: one located line (the throwing
+  // calls of std::filesystem ended in MPI_Abort).
+  (void)std::filesystem::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    s.fail("geometry.file", shown_path(path) + ": " + ec.message(), mesh_file_expected);
   if (const std::string why = mpi_io_path_problem(path); !why.empty())
     s.fail("geometry.file", shown_path(path) + ": the path is too long: " + why,
            "a shorter path (relative to the working directory, or a symbolic link)");

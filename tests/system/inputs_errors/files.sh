@@ -63,3 +63,4 @@ mu mu_spread.yaml '  innervation:\n    centre: 0.95\n    spread: 0.2\n'
 mu mu_rates.yaml '  recruitment:\n    peak_rate_difference: 30 Hz\n'
 : > empty_table.txt
 mu mu_table_empty.yaml '  firings:\n    source: table\n    file: empty_table.txt\n'
+ln -sfn mesh_loop_b.h5 mesh_loop_a.h5 && ln -sfn mesh_loop_a.h5 mesh_loop_b.h5
