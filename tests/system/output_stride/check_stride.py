@@ -94,9 +94,16 @@ err = max(np.max(np.abs(one["fields"][s]["Vm"] - two["fields"][s]["Vm"])) for s 
 assert err < 1e-6, f"1 and 2 ranks differ by {err} mV"
 
 # The restart with the same strides: equal to the run before it was continued.
-before = datasets(os.path.join(work, "kept_np2z_before", "fibers.h5"))
-after = datasets(os.path.join(work, "kept_np2z", "fibers.h5"))
-assert before.keys() == after.keys(), sorted(set(before) ^ set(after))
-assert all(np.array_equal(before[k], after[k]) for k in before), "the restart with strides differs"
+before = datasets(os.path.join(work, "kept_np2z", "fibers.h5"))
+after = datasets(os.path.join(work, "kept_np2z_extended", "fibers.h5"))
+# Extended beyond the run's end: its output steps are the run's up to the last output time
+# before the old end (the old end's own step, 1.002 ms, is no output time of the longer run).
+tb, ta = before["time"], after["time"]
+same = next((i for i in range(min(len(tb), len(ta))) if tb[i] != ta[i]), min(len(tb), len(ta)))
+assert same >= len(tb) - 1 and len(ta) > len(tb), (tb, ta)
+for k in before:
+    if k == "time" or (k.startswith("steps/") and int(k.split("/")[1]) >= same):
+        continue
+    assert k in after and np.array_equal(before[k], after[k]), f"the restart with strides differs in {k}"
 print(f"1 and 2 ranks agree to {err:.1e} mV; the restart from 0.8 ms with the same strides is bitwise the run")
 print("output stride checks passed")

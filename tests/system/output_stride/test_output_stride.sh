@@ -47,11 +47,13 @@ done
 [ ! -e "$work/bad" ] || fail "node_stride 49: output written"
 
 # A restart with other strides is refused where they are set; with the same ones it continues
-# (it recomputes from the last checkpoint, at 0.8 ms, and appends to fibers.h5).
+# (the run is complete at 1 ms: extended to 1.25 ms, it recomputes from the last checkpoint, at
+# 0.8 ms, and appends to fibers.h5).
 for other in "output.fiber_stride=2" "output.node_stride=1"; do
   refused "restart with $other" "--set:[0-9]*:[0-9]*: ${other%%=*}: differs from the checkpoint" \
     "$run" 2 "$bin" "$here/stride.yaml" --restart "$work/kept_np2z" "${z[@]}" "${strides[@]}" --set "$other"
 done
-cp -r "$work/kept_np2z" "$work/kept_np2z_before"
-"$run" 2 "$bin" "$here/stride.yaml" --restart "$work/kept_np2z" "${z[@]}" "${strides[@]}" >/dev/null
+cp -r "$work/kept_np2z" "$work/kept_np2z_extended"
+"$run" 2 "$bin" "$here/stride.yaml" --restart "$work/kept_np2z_extended" "${z[@]}" "${strides[@]}" \
+  --set simulation.end_time=1.25ms >/dev/null
 exec /usr/bin/python3 "$here/check_stride.py" "$work"
