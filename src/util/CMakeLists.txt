@@ -2,6 +2,8 @@
 target_sources(muscle_emg_core PRIVATE
   edit_distance.cpp
   error.cpp
+  file_paths.cpp
   petsc.cpp
   phase_timer.cpp
+  stop_signals.cpp
   units.cpp)
