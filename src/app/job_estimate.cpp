@@ -262,7 +262,7 @@ double MemoryPerNode::volume_bytes() const {
 // step, none without fibers.h5; not the open objects, which stay at 3-4, nor the metadata cache's
 // size, which changed nothing when fixed at 1 MiB): the peak grows with the number of steps.
 double output_steps_bytes(const Scenario& scenario) {
-  const RunParameters run = RunParameters::from(scenario);
+  const RunParameters run = RunParameters::from(scenario, make_cell_model(scenario));
   const VolumeParameters volume = VolumeParameters::from(scenario);
   const double outputs = std::ceil(run.end_time / run.output_interval - 1e-9) + 1;
   const double solves = volume.dt > 0 ? std::floor(run.end_time / volume.dt + 1e-9) + 1 : 0.0;
