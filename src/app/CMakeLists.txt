@@ -3,6 +3,7 @@ target_sources(muscle_emg_core PRIVATE
   command_line.cpp
   scenario_keys.cpp
   emg_phase.cpp
+  force_phase.cpp
   job_estimate.cpp
   simulation.cpp
   single_cell_run.cpp)

@@ -15,6 +15,7 @@
 #include <set>
 
 #include "muscle_emg/app/emg_phase.hpp"
+#include "muscle_emg/app/force_phase.hpp"
 #include "muscle_emg/app/job_estimate.hpp"
 #include "muscle_emg/app/scenario_keys.hpp"
 #include "muscle_emg/io/checkpoint.hpp"
@@ -557,6 +558,7 @@ int Simulation::run() {
                                                     {"motor_units", &Simulation::build_motor_units},
                                                     {"fibers", &Simulation::build_fibers},
                                                     {"emg", &Simulation::build_emg},
+                                                    {"force", &Simulation::build_force},
                                                     {"series", &Simulation::open_series}};
   try {
     for (const auto& [name, phase] : start_up) {
@@ -732,6 +734,18 @@ void Simulation::build_emg() {
   log_->info(emg_->describe());
 }
 
+// force.h5 when the cell model has a stress output (e.g. shorten_2007_slow_twitch's
+// razumova/stress): sampled with the electrodes, or at the output steps when there are none.
+void Simulation::build_force() {
+  if (ForcePhase::stress_output(fiber_parameters_.cell) < 0) return;
+  const long samples =
+      restart_dir_.empty() ? -1 : checkpoint_.at("outputs").value("force", 0L);
+  force_ = std::make_unique<ForcePhase>(*mesh_, motor_units_ ? &motor_units_->pool() : nullptr,
+                                        fibers_->cell(), run_parameters_.directory, comm_, samples);
+  log_->info("force.h5: " + force_->source() + " of every fiber node, per motor unit and over the muscle, " +
+             (emg_ && emg_->has_electrodes() ? "at every electrode sample" : "at every output step"));
+}
+
 void Simulation::open_series() {
   auto scope = timer_->scope("output");
   const std::string& dir = run_parameters_.directory;
@@ -779,12 +793,19 @@ void Simulation::solve_phi_e(double /*t: the solve's time, for a log*/) {
 // Electrode samples (lead fields) every electrodes.interval: step n's signals.
 void Simulation::sample_electrodes(long n) {
   if (!emg_ || !emg_->sample_due(n)) return;
-  auto scope = timer_->scope("3D");
-  emg_->sample(fibers_->vm(), fibers_->time());
+  {
+    auto scope = timer_->scope("3D");
+    emg_->sample(fibers_->vm(), fibers_->time());
+  }
+  if (force_ && emg_->has_electrodes()) {
+    auto scope = timer_->scope("output");
+    force_->sample(*fibers_);
+  }
 }
 
 void Simulation::write_output(double t) {
   auto scope = timer_->scope("output");
+  if (force_ && !(emg_ && emg_->has_electrodes())) force_->sample(*fibers_);
   if (fibers_out_) {
     std::vector<GridSeries::Field> fields;
     for (const int s : run_parameters_.output_states)
@@ -799,6 +820,7 @@ void Simulation::write_output(double t) {
   }
   if (++loop_.outputs_written % 10 == 0) {  // as GridSeries: an MPI file sync is dear
     if (emg_) emg_->flush();
+    if (force_) force_->flush();
     probes_->flush();
   }
 }
@@ -823,6 +845,7 @@ void Simulation::flush_outputs() {
   if (fibers_out_) fibers_out_->publish();
   if (volume_out_) volume_out_->publish();
   if (emg_) emg_->flush();
+  if (force_) force_->flush();
   if (probes_) probes_->flush();
 }
 
@@ -834,6 +857,7 @@ void Simulation::write_checkpoint() {
   nlohmann::json outputs = {{"emg", emg_ ? emg_->written_samples() : 0L},
                             {"probes", probes_->flushed_samples()}};
   if (fibers_out_) outputs["fibers"] = fibers_out_->steps();
+  if (force_) outputs["force"] = force_->written_samples();
   if (volume_out_) outputs["volume"] = volume_out_->steps();
   loop_.firing = fibers_->firing_record();
   loop_.firing_recorded = true;
@@ -942,6 +966,9 @@ void Simulation::time_loop() {
     if (checkpoint_now) {
       fibers_->check_blowup();  // never save a state that has blown up
       write_checkpoint();
+      // A signal that came during the checkpoint (deferred there) is agreed on at the next step,
+      // not only at the next timed agreement, which may lie beyond the end of the run.
+      since_agreement = agree_every;
     }
   }
   fibers_->check_blowup();
@@ -1033,6 +1060,7 @@ void Simulation::finish() {
     fibers_out_.reset();
     volume_out_.reset();
     if (emg_) emg_->close();
+    if (force_) force_->close();
   }
   write_summary("completed");
   // Say when nothing happened (over the whole run: a restart continues the checkpoint's record;
@@ -1051,6 +1079,7 @@ void Simulation::finish() {
   if (!grids.empty()) written = grids + " (scripts/view.py draws them; ParaView: Xdmf3 Reader T)";
   if (emg_ && emg_->has_electrodes())
     written += std::string(written.empty() ? "" : ", ") + "emg.h5 (scripts/plot_emg.py draws it)";
+  if (force_) written += std::string(written.empty() ? "" : ", ") + "force.h5 (" + force_->source() + ")";
   if (written.empty()) written = "no fields (output.fibers and output.volume off) and no electrodes";
   log_->info(fmt::format("output in {}: {}", run_parameters_.directory, written));
 }

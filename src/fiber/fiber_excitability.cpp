@@ -139,6 +139,18 @@ std::string unexcitable_warning(const ExcitabilitySetup& s) {
                         s.cell.default_parameter(T)));
 }
 
+namespace {
+
+// A temperature parameter's value in its model's units (CellML celsius or kelvin).
+std::string temperature_text(const CellModel& cell, int parameter) {
+  const std::string units = cell.parameter_units(parameter);
+  const char* unit = units == "kelvin" ? "K" : units == "celsius" ? "degC" : nullptr;
+  return unit ? fmt::format("{:g} {}", cell.parameter(parameter), unit)
+              : fmt::format("{:g} ({})", cell.parameter(parameter), units);
+}
+
+}  // namespace
+
 std::vector<std::string> stimulus_warnings(const ExcitabilitySetup& s,
                                            const std::vector<TriedStimulus>& tried) {
   std::vector<std::string> warnings;
@@ -165,9 +177,7 @@ std::vector<std::string> stimulus_warnings(const ExcitabilitySetup& s,
           " (its threshold here is about {:.3g} uA/cm^2; raise amplitude, duration or length)", t);
     }
     const std::string temperature =
-        s.cell.has_temperature()
-            ? fmt::format(" and {:g} degC", s.cell.parameter(s.cell.temperature_parameter()))
-            : "";
+        s.cell.has_temperature() ? " and " + temperature_text(s.cell, s.cell.temperature_parameter()) : "";
     warnings.push_back(
         fmt::format("warning: {}: {} does not fire a fiber of this model at {:g} um elements{}{}", key,
                     describe(protocol), 1e4 * s.element_length, temperature, threshold));

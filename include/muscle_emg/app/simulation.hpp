@@ -65,6 +65,7 @@ struct RunParameters {
 };
 
 class EmgPhase;
+class ForcePhase;
 class MotorUnitStimulation;
 class RunLog;
 
@@ -119,6 +120,7 @@ class Simulation {
   void build_motor_units();
   void build_fibers();
   void build_emg();
+  void build_force();
   void open_series();
   void time_loop();
   void finish();
@@ -186,6 +188,7 @@ class Simulation {
   std::unique_ptr<MotorUnitStimulation> motor_stimulation_;
   std::unique_ptr<FiberProbes> probes_;
   std::unique_ptr<EmgPhase> emg_;
+  std::unique_ptr<ForcePhase> force_;  // force.h5, when the cell model has a stress output
   std::unique_ptr<GridSeries> fibers_out_, volume_out_;
   LoopState loop_;
 };

@@ -1,0 +1,2 @@
+#define MUSCLE_EMG_CELL_PART_KERNEL
+#include "shorten_2007_slow_twitch.inc"

@@ -1,0 +1,12 @@
+# CMake generated Testfile for 
+# Source directory: /work/wt/integ/tests/mpi/comm
+# Build directory: /work/wt/integ/build2/tests/mpi/comm
+# 
+# This file includes the relevant testing commands required for 
+# testing this directory and lists subdirectories to be tested as well.
+add_test([=[test_communication_counts:np1]=] "/work/wt/integ/tests/support/mpirun.sh" "1" "/work/wt/integ/build2/bin/test_communication_counts")
+set_tests_properties([=[test_communication_counts:np1]=] PROPERTIES  LABELS "mpi" PROCESSORS "1" _BACKTRACE_TRIPLES "/work/wt/integ/tests/CMakeLists.txt;30;add_test;/work/wt/integ/tests/mpi/comm/CMakeLists.txt;5;muscle_emg_mpi_test;/work/wt/integ/tests/mpi/comm/CMakeLists.txt;0;")
+add_test([=[test_communication_counts:np2]=] "/work/wt/integ/tests/support/mpirun.sh" "2" "/work/wt/integ/build2/bin/test_communication_counts")
+set_tests_properties([=[test_communication_counts:np2]=] PROPERTIES  LABELS "mpi" PROCESSORS "2" _BACKTRACE_TRIPLES "/work/wt/integ/tests/CMakeLists.txt;30;add_test;/work/wt/integ/tests/mpi/comm/CMakeLists.txt;5;muscle_emg_mpi_test;/work/wt/integ/tests/mpi/comm/CMakeLists.txt;0;")
+add_test([=[test_communication_counts:np24]=] "/work/wt/integ/tests/support/mpirun.sh" "24" "/work/wt/integ/build2/bin/test_communication_counts")
+set_tests_properties([=[test_communication_counts:np24]=] PROPERTIES  LABELS "mpi" PROCESSORS "24" _BACKTRACE_TRIPLES "/work/wt/integ/tests/CMakeLists.txt;30;add_test;/work/wt/integ/tests/mpi/comm/CMakeLists.txt;5;muscle_emg_mpi_test;/work/wt/integ/tests/mpi/comm/CMakeLists.txt;0;")
