@@ -56,6 +56,20 @@ void PureNeumannSolver::remove_mean(Vec x) const {
 }
 
 int PureNeumannSolver::solve(Vec b, Vec x) {
+  // The warm start only where it beats a zero guess: when the right-hand side has fallen to
+  // rounding (a muscle at rest, B v ~ 1e-16), the previous solution's residual is 10^5 times
+  // the right-hand side or more, which KSP's divergence test (dtol) reports as a divergence.
+  if (!residual_) MUSCLE_EMG_PETSC(VecDuplicate(b, residual_.out()));
+  PetscReal b_norm = 0.0, r_norm = 0.0;
+  MUSCLE_EMG_PETSC(MatMult(A_, x, residual_));
+  MUSCLE_EMG_PETSC(VecAYPX(residual_, -1.0, b));
+  MUSCLE_EMG_PETSC(VecNorm(b, NORM_2, &b_norm));
+  MUSCLE_EMG_PETSC(VecNorm(residual_, NORM_2, &r_norm));
+  if (r_norm >= b_norm) MUSCLE_EMG_PETSC(VecSet(x, 0.0));
+  if (b_norm == 0.0) {
+    remove_mean(x);
+    return 0;
+  }
   MUSCLE_EMG_PETSC(KSPSolve(ksp_, b, x));
   KSPConvergedReason reason;
   MUSCLE_EMG_PETSC(KSPGetConvergedReason(ksp_, &reason));

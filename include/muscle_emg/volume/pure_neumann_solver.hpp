@@ -8,7 +8,8 @@
 /// x <- x - (m.x)/(m.1)).
 ///
 /// The preconditioner (hypre BoomerAMG or PETSc's GAMG) is set up once, on the first solve;
-/// every solve starts from the previous solution (KSPSetInitialGuessNonzero).
+/// every solve starts from the previous solution (KSPSetInitialGuessNonzero) unless zero is
+/// the better guess (a right-hand side fallen to rounding, e.g. a muscle at rest).
 
 #include <string>
 
@@ -31,8 +32,9 @@ class PureNeumannSolver {
   PureNeumannSolver(PetscMat A, const HexElements& elements, const KrylovParameters& parameters);
 
   /// Collective. Solves A x = b; `x` is the initial guess on entry and the zero-mean solution
-  /// on return. Throws CollectiveError when the solver diverges (every rank gets the same
-  /// converged reason, so all throw together). Returns the iteration count.
+  /// on return (a zero guess when that is closer: |b| <= |b - A x|). Throws CollectiveError when the solver
+  /// diverges (every rank gets the same converged reason, so all throw together). Returns the iteration
+  /// count.
   int solve(Vec b, Vec x);
   /// The same at relative tolerance `rtol` for this solve only (the lead fields' solves).
   int solve(Vec b, Vec x, double rtol);
@@ -50,6 +52,7 @@ class PureNeumannSolver {
   PetscMat A_;
   PetscKsp ksp_;
   PetscVec mass_;
+  PetscVec residual_;    // b - A x of the initial guess
   double volume_ = 0.0;  ///< [cm^3]
 };
 

@@ -81,6 +81,30 @@ TEST_CASE("a centred fiber gives a symmetric phi_e, equal on 1 and 2 ranks") {
   CHECK(rank_difference < 1e-7 * scale);
 }
 
+TEST_CASE("a muscle back at rest after an action potential: phi_e 0, no divergence from the warm start") {
+  // At rest the right-hand side is B v ~ 1e-16 (rounding): the previous solution's residual is
+  // 10^5 times that or more, which KSP's divergence test took for a divergence (a ramp that ends
+  // silent failed its last solve).
+  const MeshParameters p = centred_fiber_mesh();
+  test::VolumeSetup s(p, 1e-8);
+  const PetscInt centre = (p.fibers_x - 1) / 2;
+  test::fill_fibers(s.mesh, s.fiber_vm, [&](PetscInt i, PetscInt j, PetscInt, double z) {
+    const double d = (z - 1.0) / 0.2;
+    return -75.0 + ((i == centre && j == centre) ? 100.0 * std::exp(-d * d) : 0.0);
+  });
+  s.map.map(s.fiber_vm, s.volume_vm);
+  s.potential.solve(s.volume_vm);
+  PetscReal active = 0.0, rest = 0.0;
+  MUSCLE_EMG_PETSC(VecNorm(s.potential.phi_e(), NORM_INFINITY, &active));
+  test::fill_fibers(s.mesh, s.fiber_vm, [](PetscInt, PetscInt, PetscInt, double) { return -75.0; });
+  s.map.map(s.fiber_vm, s.volume_vm);
+  REQUIRE_NOTHROW(s.potential.solve(s.volume_vm));
+  MUSCLE_EMG_PETSC(VecNorm(s.potential.phi_e(), NORM_INFINITY, &rest));
+  INFO("max |phi_e| " << active << " mV with the action potential, " << rest << " mV at rest");
+  CHECK(active > 1.0);
+  CHECK(rest < 1e-10 * active);
+}
+
 TEST_CASE("fiber-to-volume map: constants everywhere and linear fields inside are kept across ranks") {
   const MeshParameters p = centred_fiber_mesh();
   const MuscleMesh mesh(p, PETSC_COMM_WORLD);
