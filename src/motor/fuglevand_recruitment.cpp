@@ -33,11 +33,12 @@ double ExcitationProfile::operator()(double t) const {
 double ExcitationProfile::first_reaching(double level, double t) const {
   constexpr double never = std::numeric_limits<double>::infinity();
   if ((*this)(t) >= level) return t;
-  // Scan the segments that end after t; the profile is below `level` at t.
+  // Scan the segments that end after t (one ending at t is over: the profile at t, below
+  // `level`, is the next segment's, e.g. after a step down at t).
   for (std::size_t k = 0; k + 1 < points_.size(); ++k) {
     const Point& a = points_[k];
     const Point& b = points_[k + 1];
-    if (b.time < t || b.level < level) continue;
+    if (b.time <= t || b.level < level) continue;
     if (b.time == a.time) return b.time;  // a step up to or over the level
     const double start = std::max(a.time, t);
     const double value = (*this)(start);
@@ -131,24 +132,78 @@ double FuglevandRecruitment::maximal_excitation() const {
   return threshold(n_ - 1) + (peak_rate(n_ - 1) - p_.minimum_rate) / p_.gain;
 }
 
+double FuglevandRecruitment::recruited_rate(int m, double e) const {
+  return std::clamp(p_.gain * (e - threshold(m)) + p_.minimum_rate, p_.minimum_rate, peak_rate(m));
+}
+
+FuglevandRecruitment::Phase FuglevandRecruitment::advance(int m, const ExcitationProfile& profile,
+                                                          double start, double phase, double end_time) const {
+  constexpr double never = std::numeric_limits<double>::infinity();
+  const double e_max = maximal_excitation();
+  const double level = threshold(m) / e_max;
+  // The profile fraction at which the rate reaches the peak rate (beyond it the rate is flat).
+  const double saturation = (threshold(m) + (peak_rate(m) - p_.minimum_rate) / p_.gain) / e_max;
+  const auto& points = profile.points();
+  double s = start, remaining = phase;
+  while (s < end_time) {
+    const double e_s = profile(s);
+    // The profile segment holding s: it ends at the first point after s (the last runs forever).
+    const auto next =
+        std::upper_bound(points.begin(), points.end(), s,
+                         [](double v, const ExcitationProfile::Point& p) { return v < p.time; });
+    const double segment_end = next == points.end() ? never : next->time;
+    const double slope = next == points.end() || next == points.begin()
+                             ? 0.0
+                             : (next->level - e_s) / (next->time - s);  // [fraction per ms]
+    // Derecruitment: below threshold now (a step down; at `start` the caller found the unit
+    // recruited, which a rounded crossing may put a hair below), or when the falling segment
+    // crosses it.
+    if (e_s < level && s > start) return {s, true, s};
+    if (slope < 0.0 && e_s <= level) return {s, true, segment_end};
+    double u = segment_end;
+    bool falls_below = false;
+    if (slope < 0.0) {
+      const double crossing = s + (level - e_s) / slope;
+      if (crossing < u) u = crossing, falls_below = true;
+    }
+    // Where the rate's cap starts or stops acting: a kink of the rate.
+    if (slope != 0.0 && (e_s - saturation) * slope < 0.0) {
+      const double kink = s + (saturation - e_s) / slope;
+      if (kink > s && kink < u) u = kink, falls_below = false;
+    }
+    // The rate is linear on [s, u] [per ms]: r0 at s, slope k.
+    const double r0 = recruited_rate(m, e_s * e_max) / 1000.0;
+    const double r1 = u == never ? r0 : recruited_rate(m, (e_s + slope * (u - s)) * e_max) / 1000.0;
+    const double k = u == never ? 0.0 : (r1 - r0) / (u - s);
+    const double area = u == never ? never : 0.5 * (r0 + r1) * (u - s);
+    if (area >= remaining) {
+      // r0 tau + k tau^2 / 2 = remaining, in the form without cancellation (r0 > 0).
+      const double tau = 2.0 * remaining / (r0 + std::sqrt(std::max(r0 * r0 + 2.0 * k * remaining, 0.0)));
+      return {s + tau, false, 0.0};
+    }
+    remaining -= area;
+    if (falls_below) return {u, true, segment_end};
+    s = u;
+  }
+  return {never, false, 0.0};
+}
+
 std::vector<double> FuglevandRecruitment::firing_times(int m, const ExcitationProfile& profile,
                                                        double end_time, std::uint64_t seed) const {
   // The profile is in fractions of E_max; the MU's threshold in the same fraction.
-  const double e_max = maximal_excitation();
-  const double level = threshold(m) / e_max;
+  const double level = threshold(m) / maximal_excitation();
   const auto index = static_cast<std::uint64_t>(m);
   std::uint64_t counter = 0;  // every draw of this MU advances it: a pure function of (seed, m)
-  // Mean ISI [ms]; at the recruitment instant the rate is MFR even if rounding puts E a hair low.
-  auto mean_interval = [&](double t) {
-    return 1000.0 / std::max(rate(m, profile(t) * e_max), p_.minimum_rate);
-  };
-  auto interval = [&](double t) {
-    const double mean = mean_interval(t);
+  // The next discharge after one at t: when the phase reaches 1 + CV z (a redraw while the
+  // interval is shorter than minimum_interval).
+  auto next_discharge = [&](double t) -> Phase {
     for (;;) {
       const double z = random_normal(seed, RandomStream::firing, index, counter);
       counter += 2;
-      const double isi = mean * (1.0 + p_.isi_cv * z);
-      if (isi >= p_.minimum_interval) return isi;
+      const double target = 1.0 + p_.isi_cv * z;
+      if (target <= 0.0) continue;  // a non-positive interval, as an ISI below the minimum
+      const Phase next = advance(m, profile, t, target, end_time);
+      if (next.derecruited || next.time - t >= p_.minimum_interval) return next;
     }
   };
 
@@ -157,21 +212,20 @@ std::vector<double> FuglevandRecruitment::firing_times(int m, const ExcitationPr
   while (t < end_time) {
     const double recruited = profile.first_reaching(level, t);
     if (!(recruited < end_time)) break;
-    double spike = recruited;
+    Phase next{recruited, false, 0.0};
     if (profile.jumps_over(level, recruited)) {
-      spike += random_uniform(seed, RandomStream::firing, index, counter++) * mean_interval(recruited);
-    } else {
-      spikes.push_back(spike);  // Fuglevand: the first spike at the threshold crossing
-      spike += interval(spike);
+      // Above threshold at once: a uniform initial phase, so that a step does not synchronize.
+      next = advance(m, profile, recruited, random_uniform(seed, RandomStream::firing, index, counter++),
+                     end_time);
     }
-    // Fire while the MU stays recruited; a spike that falls below threshold ends the train.
-    while (spike < end_time && profile(spike) >= level) {
-      spikes.push_back(spike);
-      spike += interval(spike);
+    // Fire while the MU stays recruited; derecruitment ends the train.
+    while (!next.derecruited && next.time < end_time) {
+      spikes.push_back(next.time);
+      next = next_discharge(next.time);
     }
-    if (spike >= end_time) break;
-    // Derecruited: wait until the profile falls below and comes back.
-    t = std::nextafter(spike, std::numeric_limits<double>::infinity());
+    if (!next.derecruited) break;
+    // Derecruited: wait from where the profile is below threshold until it comes back.
+    t = next.resume;
   }
   return spikes;
 }

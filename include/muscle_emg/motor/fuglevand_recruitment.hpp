@@ -7,7 +7,8 @@
 ///   RTE_i = exp(a i), a = ln(RR) / n,            i = 1..n  (our MU m = i - 1)
 ///   FR_i(t) = g_e (E(t) - RTE_i) + MFR           when E(t) >= RTE_i, else 0
 ///   FR_i   <= PFR_i = PFR_1 - PFRD RTE_i / RTE_n
-///   ISI_j  = mu_j (1 + CV z_j), z_j ~ N(0, 1), mu_j = 1 / FR_i(t_j)
+///   ISI_j  = mu_j (1 + CV z_j), z_j ~ N(0, 1), mu_j = 1 / FR_i(t_j)   (Fuglevand's ISIs; here
+///            the integral of FR_i over [t_j, t_j+1] is 1 + CV z_j instead, see below)
 ///
 /// Units: the excitation E and the thresholds RTE share one arbitrary "excitation unit",
 /// the unit in which the thresholds are written (RTE_1 = RR^(1/n), about 1; RTE_n = RR); g_e
@@ -16,15 +17,24 @@
 /// included, fires at its peak rate (so 100 % saturates the pool, as in Fuglevand's model). With the
 /// defaults (RR 30, g_e 1 Hz, MFR 8 Hz, PFR_1 35 Hz, PFRD 10 Hz) E_max = 30 + 17 = 47.
 ///
-/// Spike trains (a pure function of (seed, MU), so identical on every rank):
+/// Spike trains (a pure function of (seed, MU), so identical on every rank): Fuglevand's rates
+/// drive an integral pulse frequency modulator (IPFM; Bayly 1968, "Spectral analysis of pulse
+/// frequency modulation in the nervous system", IEEE Trans Biomed Eng 15:257), i.e. the time
+/// rescaling of a renewal process by the instantaneous rate (Brown et al. 2002, Neural Comput
+/// 14:325), so that the discharges follow the excitation between them:
 ///  - a MU is recruited when E(t) reaches RTE_i. If E rises through the threshold, the first
 ///    spike is at the crossing (Fuglevand); if E is already above it (at t = 0 or after a step
-///    of the profile), the first spike falls uniformly within the first mean interval, so that
-///    a step of excitation does not synchronize the pool;
-///  - after a spike at t_j the next comes at t_j + ISI_j with the rate at t_j; an ISI below
-///    `minimum_interval` is redrawn (with the defaults this happens once in ~10^6);
-///  - a spike that would fall where E(t) < RTE_i is dropped and the MU waits for the next
-///    recruitment.
+///    of the profile), the first spike comes when the phase reaches u ~ U[0, 1), i.e. within
+///    the first interval, so that a step of excitation does not synchronize the pool;
+///  - after a spike at t_j the next comes at the t where the integral of FR_i(s) / 1000 over
+///    [t_j, t] reaches 1 + CV z_j (one interval, jittered). At constant excitation this is
+///    Fuglevand's ISI_j = mu_j (1 + CV z_j) exactly; on a ramp the interval shortens as the rate
+///    rises instead of keeping the rate of t_j. An interval below `minimum_interval` is
+///    redrawn (with the defaults this happens once in ~10^6);
+///  - when E(t) falls below RTE_i the MU is derecruited at once (the phase is lost) and waits
+///    for the next recruitment.
+/// E(t) is piecewise linear, so FR_i(t) is too (kinks where E crosses the threshold or the
+/// level of the peak rate): the integral is solved segment by segment in closed form.
 
 #include <cstdint>
 #include <vector>
@@ -84,6 +94,21 @@ class FuglevandRecruitment {
   double rate(int m, double e) const;
   /// E_max [excitation units]: the excitation that 100 % of the profile means.
   double maximal_excitation() const;
+
+  /// Instantaneous rate of MU m at absolute excitation e >= RTE_m [Hz]: between MFR and PFR_m
+  /// (MFR at the threshold itself, whatever the rounding of e).
+  double recruited_rate(int m, double e) const;
+
+  /// Where MU m's phase, started at 0 at `start` (recruited there), reaches `phase` [intervals]
+  /// under `profile`: `time` [ms], or the derecruitment `time` (E below RTE_m first) with
+  /// `resume`, a time from which the profile is below threshold (search for the next
+  /// recruitment from there). `time` is infinite when neither happens before `end_time`.
+  struct Phase {
+    double time;
+    bool derecruited;
+    double resume;
+  };
+  Phase advance(int m, const ExcitationProfile& profile, double start, double phase, double end_time) const;
 
   /// Spike times [ms] of MU m in [0, end_time) under `profile` (fractions of E_max).
   std::vector<double> firing_times(int m, const ExcitationProfile& profile, double end_time,
