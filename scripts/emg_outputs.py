@@ -54,6 +54,7 @@ def load_run(directory, grid=0):
         run["needle_names"] = [n for n in f.attrs.get("needle_names", b"").decode().split(",") if n]
         run["grid_names"] = [n for n in f.attrs.get("grid_names", b"").decode().split(",") if n]
         run["grid_faces"] = [n for n in f.attrs.get("grid_faces", b"").decode().split(",") if n]
+        run["per_unit"] = f["per_unit/phi_e"][()] if "per_unit/phi_e" in f else None  # [T, U + 1, E]
     summary = json.load(open(os.path.join(directory, "summary.json")))
     grids = summary["scenario"].get("electrodes", {}).get("grids", [])
     run["grid"] = grids[grid] if grid < len(grids) else None
@@ -79,33 +80,63 @@ def firing_samples(run, unit):
 
 
 def muap_templates(run, before, after):
-    """Spike-triggered averages [units, window, E], the firings used per unit, window offsets [ms]."""
+    """Spike-triggered averages of the compound signal [units, window, E] (what a decomposition
+    sees), the firings used per unit, how many of those no other unit's firing overlapped (no
+    firing of another unit with fibers within the window), window offsets [ms], and with
+    per-unit signals the mean of each unit's own signal over the same windows (its true mean
+    MUAP; else None)."""
     dt = run["interval"]
     lo, hi = int(round(before / dt)), int(round(after / dt))
     phi, T = run["phi"], len(run["time"])
     units = len(run["firings"])
     templates = np.full((units, lo + hi + 1, phi.shape[1]), np.nan)
-    used = np.zeros(units, int)
+    true = None if run["per_unit"] is None else np.full_like(templates, np.nan)
+    used, isolated = np.zeros(units, int), np.zeros(units, int)
+    samples = [firing_samples(run, u) if run["fiber_count"][u] > 0 else np.zeros(0, int) for u in range(units)]
     for u in range(units):
         if run["fiber_count"][u] == 0:
             continue
-        starts = [s for s in firing_samples(run, u) if s - lo >= 0 and s + hi < T]
+        starts = [s for s in samples[u] if s - lo >= 0 and s + hi < T]
         if starts:
             templates[u] = np.mean([phi[s - lo:s + hi + 1] for s in starts], axis=0)
+            if true is not None:
+                true[u] = np.mean([run["per_unit"][s - lo:s + hi + 1, u] for s in starts], axis=0)
             used[u] = len(starts)
-    return templates, used, np.arange(-lo, hi + 1) * dt
+            others = np.sort(np.concatenate([samples[v] for v in range(units) if v != u] + [np.zeros(0, int)]))
+            for s in starts:
+                # Another MUAP [f - lo, f + hi] overlaps this window [s - lo, s + hi] when
+                # s - lo - hi <= f <= s + hi + lo.
+                a = np.searchsorted(others, s - lo - hi, side="left")
+                b = np.searchsorted(others, s + hi + lo, side="right")
+                isolated[u] += a == b
+    return templates, used, isolated, np.arange(-lo, hi + 1) * dt, true
 
 
-def write_muaps(directory, run, templates, used, offsets):
+def write_muaps(directory, run, templates, used, isolated, offsets, true):
     with h5py.File(os.path.join(directory, "muaps.h5"), "w") as f:
         f["templates"] = templates
         f["templates"].attrs["units"] = "mV"
         f["templates"].attrs["layout"] = "[unit, sample of the window, electrode as in emg.h5]"
+        f["templates"].attrs["what"] = ("spike-triggered average of the compound signal over the unit's "
+                                        "ground-truth firings: what a decomposition would see (other units' "
+                                        "potentials included where they overlap; see firings_isolated)")
         f["window_time"] = offsets
         f["window_time"].attrs["units"] = "ms after the firing"
         f["firings_used"] = used
+        f["firings_isolated"] = isolated
+        f["firings_isolated"].attrs["what"] = ("firings of firings_used whose window no other unit's firing "
+                                               "(of a unit with fibers) overlaps: no other MUAP starts within "
+                                               "the window nor ends in it")
         f["fiber_count"] = np.asarray(run["fiber_count"])
         f.attrs["method"] = "spike-triggered average over the ground-truth firings (single response if one)"
+        if true is not None:
+            f["mean_muaps"] = true
+            f["mean_muaps"].attrs["units"] = "mV"
+            f["mean_muaps"].attrs["what"] = ("the mean of each unit's own signal (emg.h5 /per_unit/phi_e) over the "
+                                             "same windows: its true mean MUAP, no other unit in it")
+            f["muap_trains"] = h5py.ExternalLink("emg.h5", "/per_unit/phi_e")
+            f.attrs["muap_trains"] = ("each unit's true MUAP train [T, unit (U + 1: fibers without one), "
+                                      "electrode], a link to emg.h5 /per_unit/phi_e")
 
 
 # OTB matrices by (rows, columns, spacing [mm]) with as many channels as the grid (openhdemg's
@@ -201,7 +232,7 @@ def export(directory, run):
     return fields
 
 
-def plot_muaps(directory, run, templates, used, offsets):
+def plot_muaps(directory, run, templates, used, isolated, offsets, true):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -215,20 +246,27 @@ def plot_muaps(directory, run, templates, used, offsets):
     written = []
     for u in np.flatnonzero(used):
         cols = max(C, 1) + (1 if needles.size else 0)
-        fig, axes = plt.subplots(max(R, 1), cols, figsize=(1.3 * cols + 0.5, 0.9 * max(R, 1) + 0.8),
+        fig, axes = plt.subplots(max(R, 1), cols, figsize=(max(1.3 * cols + 0.5, 4.0), 0.9 * max(R, 1) + 1.6),
                                  sharex=True, sharey=True, squeeze=False)
         for ax in axes.flat:
             ax.axis("off")
         for e in sel:
             ax = axes[run["row"][e], run["column"][e]]
-            ax.plot(offsets, templates[u, :, e], lw=0.8)
+            if true is not None:
+                ax.plot(offsets, true[u, :, e], lw=0.8, color="k")
+            ax.plot(offsets, templates[u, :, e], lw=0.6, ls="--" if true is not None else "-", color="C0")
         for n, e in enumerate(needles[:max(R, 1)]):
             ax = axes[n, cols - 1]
-            ax.plot(offsets, templates[u, :, e], lw=0.8, color="C3")
+            if true is not None:
+                ax.plot(offsets, true[u, :, e], lw=0.8, color="k")
+            ax.plot(offsets, templates[u, :, e], lw=0.6, ls="--" if true is not None else "-", color="C3")
             ax.set_title(f"needle {run['needle_names'][n] if n < len(run['needle_names']) else n}", fontsize=6)
         span = np.nanmax(np.abs(templates[u]))
-        fig.suptitle(f"MU {u}: template over {used[u]} firing(s), {run['fiber_count'][u]} fibers; "
-                     f"rows along the fibers, y range +-{span:.3g} mV, x {offsets[0]:.3g}..{offsets[-1]:.3g} ms",
+        what = ("black: true mean MUAP (per-unit signal)\ndashed: spike-triggered average of the EMG"
+                if true is not None else "spike-triggered average of the EMG\n(what a decomposition sees)")
+        fig.suptitle(f"MU {u}: {used[u]} firing(s), {isolated[u]} not overlapped\nby another unit, "
+                     f"{run['fiber_count'][u]} fibers\n{what}\n"
+                     f"rows along the fibers, y +-{span:.3g} mV,\nx {offsets[0]:.3g}..{offsets[-1]:.3g} ms",
                      fontsize=7)
         path = os.path.join(out, f"unit_{u:03d}.png")
         fig.savefig(path, dpi=90)
@@ -246,11 +284,13 @@ def main(argv=None):
     parser.add_argument("--no-plots", action="store_true", help="only muaps.h5 and the exports")
     args = parser.parse_args(argv)
     run = load_run(args.directory, args.grid)
-    templates, used, offsets = muap_templates(run, *args.window)
-    write_muaps(args.directory, run, templates, used, offsets)
+    templates, used, isolated, offsets, true = muap_templates(run, *args.window)
+    write_muaps(args.directory, run, templates, used, isolated, offsets, true)
     export(args.directory, run)
-    plots = [] if args.no_plots else plot_muaps(args.directory, run, templates, used, offsets)
-    print(f"muaps.h5: {int(np.count_nonzero(used))} of {len(used)} units with templates; "
+    plots = [] if args.no_plots else plot_muaps(args.directory, run, templates, used, isolated, offsets, true)
+    print(f"muaps.h5: {int(np.count_nonzero(used))} of {len(used)} units with templates "
+          f"({'true mean MUAPs from the per-unit signals beside the' if true is not None else 'the'} "
+          f"spike-triggered averages, {int(isolated.sum())} of {int(used.sum())} firings not overlapped); "
           f"emg_decomposition.mat (DEMUSE), emg_decomposition_otb.mat (OTB+), emg_decomposition.h5; "
           f"{len(plots)} MUAP plots in {os.path.join(args.directory, 'muaps')}")
     return 0

@@ -44,12 +44,23 @@ void EmgPhase::solve_phi_e(Vec fiber_vm) {
   solve_seconds_ += MPI_Wtime() - start;
 }
 
+void EmgPhase::enable_per_unit(std::vector<int> bucket, int units, double rest) {
+  if (!leads_) return;
+  leads_->enable_per_unit(std::move(bucket), units + 1);
+  rest_ = rest;
+}
+
 void EmgPhase::sample(Vec fiber_vm, double time) {
   MUSCLE_EMG_VERIFY(leads_ != nullptr, "an electrode sample without electrodes");
   const double start = MPI_Wtime();
   const std::size_t E = leads_->size();
   partial_.resize(partial_.size() + E);
   leads_->sample_partial(fiber_vm, partial_.data() + partial_.size() - E);
+  if (leads_->buckets() > 0) {
+    const std::size_t B = static_cast<std::size_t>(leads_->buckets()) * E;
+    unit_partial_.resize(unit_partial_.size() + B);
+    leads_->sample_per_unit_partial(fiber_vm, rest_, unit_partial_.data() + unit_partial_.size() - B);
+  }
   times_.push_back(time);
   ++samples_;
   sample_seconds_ += MPI_Wtime() - start;
@@ -61,6 +72,12 @@ void EmgPhase::write_buffer() {
   const double start = MPI_Wtime();
   MPI_Allreduce(MPI_IN_PLACE, partial_.data(), static_cast<int>(partial_.size()), MPI_DOUBLE, MPI_SUM, comm_);
   file_->record_rows(times_, partial_);
+  if (leads_->buckets() > 0) {
+    MPI_Allreduce(MPI_IN_PLACE, unit_partial_.data(), static_cast<int>(unit_partial_.size()), MPI_DOUBLE,
+                  MPI_SUM, comm_);
+    file_->record_per_unit_rows(times_.size(), leads_->buckets(), unit_partial_);
+    unit_partial_.clear();
+  }
   times_.clear();
   partial_.clear();
   write_seconds_ += MPI_Wtime() - start;
@@ -75,6 +92,10 @@ std::string EmgPhase::describe() const {
         electrodes.size(), interval_, 1.0 / interval_, leads_->setup_iterations(), leads_->setup_seconds(),
         leads_->setup_seconds() / static_cast<double>(electrodes.size()));
     text += leads_->describe_near_field();
+    if (leads_->buckets() > 0)
+      text +=
+          fmt::format("each of {} motor units' own signal recorded (electrodes.per_unit, /per_unit/phi_e); ",
+                      leads_->buckets() - 1);
   } else {
     text += "no electrodes (no emg.h5); ";
   }

@@ -13,6 +13,7 @@
 #include "muscle_emg/app/simulation.hpp"
 #include "muscle_emg/fiber/operator_splitting.hpp"
 #include "muscle_emg/io/grid_series.hpp"
+#include "muscle_emg/volume/electrodes.hpp"
 #include "muscle_emg/volume/extracellular_potential.hpp"
 
 namespace muscle_emg {
@@ -196,6 +197,24 @@ void report_job_estimate(std::ostream& out, const Scenario& scenario, const Mesh
   out << fmt::format(
       "output       {} per fiber output step, {} per 3D output step, {} in total (meshes {})\n",
       bytes_text(fiber_step), bytes_text(volume_step), bytes_text(total), bytes_text(mesh_bytes));
+  // emg.h5: one value per electrode and sample; with electrodes.per_unit, (units + 1) times that
+  // more, and the dense per-unit weights (8 B per electrode and fiber node) in memory.
+  const ElectrodeParameters electrodes = ElectrodeParameters::from(scenario);
+  if (electrodes.size() > 0) {
+    const double E = static_cast<double>(electrodes.size());
+    const double samples = std::floor(run.end_time / electrodes.interval + 1e-9) + 1;
+    std::string text = fmt::format("emg.h5       {:.0f} electrodes x {:.0f} samples: {}", E, samples,
+                                   bytes_text(8.0 * (E + 1) * samples));
+    if (electrodes.per_unit) {
+      const double buckets = static_cast<double>(scenario.integer("motor_units.count")) + 1;
+      text += fmt::format(
+          "; per unit ({:.0f} units + fibers without one): {} more in /per_unit/phi_e, {} of weights per "
+          "rank",
+          buckets - 1, bytes_text(8.0 * buckets * E * samples),
+          bytes_text(8.0 * E * static_cast<double>(load.fiber_max)));
+    }
+    out << text << "\n";
+  }
   if (run.write_fibers) {
     const double share = fiber_nodes / static_cast<double>(m.fiber_grid_nodes());
     if (stride.fibers > 1 || stride.nodes > 1) {

@@ -466,6 +466,18 @@ void Simulation::build_emg() {
   emg_ =
       std::make_unique<EmgPhase>(*mesh_, volume_parameters_, electrode_parameters_, run_parameters_.directory,
                                  fiber_parameters_.splitting.dt_splitting, emg_samples);
+  if (electrode_parameters_.per_unit && motor_units_) {
+    // Each local fiber column's bucket: its motor unit, or one past the last for none.
+    const MotorUnitPool& pool = motor_units_->pool();
+    const GridBox& b = mesh_->fiber_box();
+    std::vector<int> bucket;
+    for (PetscInt j = b.ys; j < b.ys + b.ny; ++j)
+      for (PetscInt i = b.xs; i < b.xs + b.nx; ++i) {
+        const int mu = pool.motor_unit_of(i, j);
+        bucket.push_back(mu >= 0 ? mu : pool.count());
+      }
+    emg_->enable_per_unit(std::move(bucket), pool.count(), fiber_parameters_.cell.resting_potential);
+  }
   log_->info(emg_->describe());
 }
 

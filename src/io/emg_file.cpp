@@ -28,6 +28,9 @@ EmgFile::EmgFile(const std::string& path, const Electrodes& electrodes, MPI_Comm
   file.write_attribute("needle_names", needles);
   file.write_attribute("grid_names", grids);
   file.write_attribute("grid_faces", faces);
+  file.write_attribute("time_unit", std::string("ms"));
+  file.write_attribute("phi_e_unit", std::string("mV"));
+  file.write_attribute("position_unit", std::string("cm"));
   if (E == 0) return;  // HDF5's collective write of a zero-size dataset fails: leave them out
 
   std::vector<double> xyz;
@@ -87,6 +90,15 @@ void EmgFile::record_rows(const std::vector<double>& times, const std::vector<do
     file.append_row(group + "/phi_e", monopolar, {R, C});
     if (p.grids[g].bipolar && R >= 2) file.append_row(group + "/bipolar", bipolar, {R - 1, C});
   }
+}
+
+void EmgFile::record_per_unit_rows(std::size_t rows, int buckets, const std::vector<double>& values) {
+  MUSCLE_EMG_VERIFY(file_ != nullptr, "EMG sample after close");
+  const std::size_t E = electrodes_.size();
+  MUSCLE_EMG_VERIFY(values.size() == rows * E * static_cast<std::size_t>(buckets),
+                    "one per-unit sample per unit, electrode and time expected");
+  if (rows == 0 || E == 0) return;
+  file_->append_row("/per_unit/phi_e", values, {buckets, static_cast<std::int64_t>(E)});
 }
 
 void EmgFile::flush() {

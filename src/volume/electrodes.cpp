@@ -43,6 +43,11 @@ void ElectrodeParameters::declare(ParameterRegistry& r) {
          "Radius R of the needles' near-field correction, in lateral 3D element sizes (fiber spacing times "
          "volume.stride_across): the fibers within R are sampled by their line-source weights (fully within "
          "R/2, blended to the 3D mesh's weights at R; docs/volume.md). 0 turns it off.");
+  r.boolean(
+      "electrodes.per_unit", false,
+      "Also record each motor unit's own signal at every electrode (emg.h5 /per_unit/phi_e: the exact "
+      "decomposition of phi_e by unit, summing to /phi_e; docs/volume.md). Costs one weight per fiber node "
+      "and electrode in memory and units x electrodes values per sample in emg.h5 (the dry run sizes both).");
 }
 
 std::size_t ElectrodeParameters::size() const {
@@ -79,6 +84,10 @@ ElectrodeParameters ElectrodeParameters::from(const ScenarioView& s) {
   }
   p.rtol = s.real("electrodes.rtol");
   p.near_field = s.real("electrodes.near_field");
+  p.per_unit = s.boolean("electrodes.per_unit");
+  if (p.per_unit && !s.boolean("motor_units.enabled"))
+    s.fail("electrodes.per_unit", "per-unit signals need motor units",
+           "motor_units.enabled: true, or false here");
   p.interval = s.real("electrodes.interval");
   const double step = s.real("fiber.dt_splitting");
   const double ratio = p.interval / step;

@@ -97,6 +97,43 @@ double LeadFields::coarse_weight(std::size_t n, PetscInt i, PetscInt j, PetscInt
   return sum;
 }
 
+void LeadFields::enable_per_unit(std::vector<int> bucket, int buckets) {
+  const GridBox& b = mesh_.fiber_box();
+  MUSCLE_EMG_VERIFY(static_cast<PetscInt>(bucket.size()) == b.nx * b.ny, "one bucket per local fiber column");
+  bucket_ = std::move(bucket);
+  buckets_ = buckets;
+  const std::size_t E = leads_.size(), nodes = static_cast<std::size_t>(b.count());
+  const std::size_t needles = needle_names_.size();
+  dense_.assign(nodes * E, 0.0);
+  std::vector<double> column(nodes, 0.0);
+  for (std::size_t e = 0; e < E; ++e) {
+    // coarse_weight carries a needle's uniform weight u already (on the touched 3D nodes).
+    std::fill(column.begin(), column.end(), 0.0);
+    if (e < needles) near_field_->add_weights(e, column.data());
+    std::size_t a = 0;
+    for (PetscInt k = b.zs; k < b.zs + b.nz; ++k)
+      for (PetscInt j = b.ys; j < b.ys + b.ny; ++j)
+        for (PetscInt i = b.xs; i < b.xs + b.nx; ++i, ++a)
+          dense_[a * E + e] = column[a] + coarse_weight(e, i, j, k);
+  }
+}
+
+void LeadFields::sample_per_unit_partial(Vec fiber_vm, double rest, double* partial) const {
+  MUSCLE_EMG_VERIFY(buckets_ > 0, "per-unit samples without enable_per_unit");
+  const std::size_t E = leads_.size();
+  std::fill(partial, partial + static_cast<std::size_t>(buckets_) * E, 0.0);
+  VecReadView vm(fiber_vm);
+  const GridBox& b = mesh_.fiber_box();
+  const std::size_t columns = static_cast<std::size_t>(b.nx * b.ny);
+  const double* w = dense_.data();
+  for (std::size_t a = 0; a < static_cast<std::size_t>(vm.size()); ++a) {
+    const double v = vm.data()[a] - rest;
+    double* out = partial + static_cast<std::size_t>(bucket_[a % columns]) * E;
+    const double* wa = w + a * E;
+    for (std::size_t e = 0; e < E; ++e) out[e] += wa[e] * v;
+  }
+}
+
 std::vector<double> LeadFields::sample_volume(Vec volume_vm) const {
   std::vector<double> values(leads_.size(), 0.0);
   if (values.empty()) return values;

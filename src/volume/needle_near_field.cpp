@@ -201,6 +201,12 @@ NeedleNearField::NeedleNearField(const MuscleMesh& mesh, const std::vector<Point
   setup_seconds_ = MPI_Wtime() - start_;
 }
 
+void NeedleNearField::add_weights(std::size_t n, double* weights) const {
+  if (needles_.empty() || radius_ <= 0.0) return;
+  const Needle& needle = needles_[n];
+  for (std::size_t q = 0; q < needle.node.size(); ++q) weights[needle.node[q]] += needle.weight[q];
+}
+
 void NeedleNearField::add(const double* vm, double* partial) const {
   if (needles_.empty() || radius_ <= 0.0) return;
   for (std::size_t n = 0; n < needles_.size(); ++n) {

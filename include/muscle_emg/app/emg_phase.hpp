@@ -63,6 +63,11 @@ class EmgPhase {
   /// steps). Records the electrodes at `time` [ms] from the fibers' Vm [mV].
   void sample(Vec fiber_vm, double time);
 
+  /// Not collective; before the first sample. Records each motor unit's own signal
+  /// (electrodes.per_unit): `bucket` per local fiber column (LeadFields::enable_per_unit), `units`
+  /// motor units (bucket `units`: fibers without one), Vm relative to `rest` [mV].
+  void enable_per_unit(std::vector<int> bucket, int units, double rest);
+
   /// One line for run.log: potential flow, electrodes and their sampling, lead-field cost, full solves.
   std::string describe() const;
   /// Collective. Writes the buffered samples and flushes emg.h5 (if any).
@@ -102,6 +107,8 @@ class EmgPhase {
   double volume_dt_ = 0.0;  // [ms]
   long samples_ = 0;
   std::vector<double> times_, partial_;  // buffered samples: times [T], this rank's shares [T x E]
+  std::vector<double> unit_partial_;     // per unit: this rank's shares [T x (U + 1) x E]
+  double rest_ = 0.0;                    // [mV] the per-unit signals' reference
   double sample_seconds_ = 0.0, write_seconds_ = 0.0, setup_seconds_ = 0.0, solve_seconds_ = 0.0;
 };
 

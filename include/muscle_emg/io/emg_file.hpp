@@ -13,7 +13,10 @@
 ///   /grids/<g>/phi_e           [T, R, C]  grid g's monopolar signals [mV]
 ///   /grids/<g>/bipolar         [T, R-1, C] row r+1 minus row r (montage "bipolar") [mV]
 ///   /grids/<g>/position        [R, C, 3]  [cm]
-///   root attributes: needle_names, grid_names (comma separated), grid_faces, generator.
+///   /per_unit/phi_e            [T, U+1, E] each motor unit's own phi_e (electrodes.per_unit; row U:
+///                                         fibers without a unit); summed over units, /phi_e [mV]
+///   root attributes: needle_names, grid_names (comma separated), grid_faces, generator, and
+///   the unit of every dataset (time_unit ms, phi_e_unit mV, position_unit cm).
 
 #include <mpi.h>
 
@@ -42,6 +45,9 @@ class EmgFile {
   /// Collective. Appends T samples at once: `times` [T], `values` [T x E] row-major (one
   /// collective write per dataset, however many samples).
   void record_rows(const std::vector<double>& times, const std::vector<double>& values);
+  /// Collective. Appends T rows of per-unit signals, `values` [T x B x E] (B = units + 1, the
+  /// last for fibers without a unit), to /per_unit/phi_e, after record_rows of the same times.
+  void record_per_unit_rows(std::size_t rows, int buckets, const std::vector<double>& values);
   std::size_t samples() const { return samples_; }
   /// Collective. Flushes the samples so far to disk.
   void flush();

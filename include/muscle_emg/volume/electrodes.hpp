@@ -48,6 +48,8 @@ struct ElectrodeParameters {
   /// Radius R of the needles' near-field line-source correction, in lateral 3D element sizes
   /// (NeedleNearField); 0: off (needles sampled from the 3D mesh alone).
   double near_field = 3.0;
+  /// Record each motor unit's own signal beside the total (LeadFields::sample_per_unit_partial).
+  bool per_unit = false;
 
   std::size_t size() const;
   static void declare(ParameterRegistry& registry);

@@ -63,6 +63,19 @@ class LeadFields {
   /// the needles' near-field correction (it needs the fibers' Vm): the full solve's values.
   std::vector<double> sample_volume(Vec volume_vm) const;
 
+  /// Per-unit signals (electrodes.per_unit). phi_e is linear in Vm and each fiber belongs to one
+  /// motor unit, so electrode e's sample splits exactly into unit sums,
+  ///   phi_e = sum_f w_ef Vm_f = sum_u sum_(f in u) w_ef (Vm_f - V_rest)   (sum_f w_ef = 0),
+  /// w_ef the electrode's weight on fiber node f (the coarse weight (T^T l)_f, plus u and the
+  /// near-field change for a needle). Not collective: sets up the dense weights (E per owned
+  /// fiber node) and `bucket[c]`, the bucket of the rank's c-th fiber column (local order i
+  /// fastest; 0 .. buckets-1: a unit, or one bucket for fibers without a unit).
+  void enable_per_unit(std::vector<int> bucket, int buckets);
+  int buckets() const { return buckets_; }
+  /// Not collective. This rank's share of every bucket's signal at every electrode,
+  /// partial[b * size() + e], from the fibers' Vm [mV] relative to `rest` [mV].
+  void sample_per_unit_partial(Vec fiber_vm, double rest, double* partial) const;
+
   /// Not collective. The coarse weight (T^T l)_f of electrode n at the owned fiber node (i, j, k)
   /// (global indices): what a sample without the near-field correction gives that node (with
   /// it, plus the needle's uniform weight u of NeedleNearField, which the dense weights carry).
@@ -89,6 +102,9 @@ class LeadFields {
   mutable std::vector<double> values_;  // scratch: the rank's part of the accumulated Vm
   std::unique_ptr<NeedleNearField> near_field_;
   std::vector<std::string> needle_names_;
+  std::vector<double> dense_;  // per-unit: [owned fiber node][electrode] weights w_ef
+  std::vector<int> bucket_;    // per-unit: bucket of each local fiber column
+  int buckets_ = 0;
   double setup_seconds_ = 0.0;
   long setup_iterations_ = 0;
 };

@@ -88,6 +88,9 @@ class NeedleNearField {
   /// Not collective. partial[n] += this rank's near-field change of needle n from the owned
   /// fiber nodes' Vm (local order of fiber_dm()), without the uniform weight u.
   void add(const double* vm, double* partial) const;
+  /// Not collective. weights[node] += needle n's near-field weight change at each owned fiber
+  /// node (local order of fiber_dm()), without u: what add() applies, as dense weights.
+  void add_weights(std::size_t n, double* weights) const;
 
   double radius() const { return radius_; }  ///< R [cm]
   /// Fibers (and fiber nodes) of needle n with a correction (b > 0), over all ranks.

@@ -17,3 +17,10 @@ add_test(NAME system:muap_single_firing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_muap_single_firing.sh $<TARGET_FILE:muscle-emg> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work_muap)
 set_tests_properties(system:muap_single_firing PROPERTIES PROCESSORS 2)
+
+# Each unit's own signal (electrodes.per_unit): the units sum to phi_e at 1 and 2 ranks, and a unit
+# fired alone equals its signal in a mixed run (three small runs, firings from CSV).
+add_test(NAME system:per_unit_signals
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_per_unit.sh $<TARGET_FILE:muscle-emg> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work_per_unit)
+set_tests_properties(system:per_unit_signals PROPERTIES PROCESSORS 2)
