@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """What an EMG researcher looks at first, from a run's emg.h5 and its ground truth.
 
-emg_outputs.py DIR [--window BEFORE AFTER] [--no-plots]
+emg_outputs.py DIR [--window BEFORE AFTER] [--no-plots] [--band-pass LOW HIGH] [--snr DB --seed N]
 
 Writes into DIR (docs/output.md describes every field):
   muaps.h5        MUAP templates: each motor unit's potential at every channel, the
@@ -29,6 +29,12 @@ Writes into DIR (docs/output.md describes every field):
   emg_decomposition.h5    the same fields as the DEMUSE .mat as plain HDF5 (SIG as [rows, columns,
                   samples], MUPulses as /MUPulses/<unit> 0-based sample indices, IPTs dense).
 The first grid of the run is exported (a run with several grids: --grid G).
+The exports may be processed as a recording would be: --band-pass LOW HIGH [Hz] (4th-order
+Butterworth, zero phase: e.g. 20 450 for surface EMG, 10 5000 for needles), then --snr DB adds
+white Gaussian noise of that signal-to-noise ratio per channel (power of the channel over its
+record / noise power), seeded (--seed, default 0) so that an export can be reproduced. The raw
+signals stay in emg.h5 and the MUAP templates come from them; the exports name the processing
+(attribute / field `processing`).
 """
 import argparse
 import json
@@ -211,6 +217,7 @@ def export(directory, run):
     for u, p in enumerate(pulses):
         pulse_cell[0, u] = (p + 1).astype(float)[np.newaxis, :]  # MATLAB: 1-based
     mat["MUPulses"] = pulse_cell
+    mat["processing"] = run.get("processing", "none (raw)")
     scipy.io.savemat(os.path.join(directory, "emg_decomposition.mat"), mat, format="5")
 
     names, _ = otb_description(run, R, C, spacing_mm)
@@ -229,6 +236,7 @@ def export(directory, run):
         for u, p in enumerate(pulses):
             f[f"MUPulses/{u}"] = p
         f.attrs["MUPulses"] = "0-based sample indices here; 1-based in the .mat"
+        f.attrs["processing"] = run.get("processing", "none (raw)")
     return fields
 
 
@@ -275,6 +283,26 @@ def plot_muaps(directory, run, templates, used, isolated, offsets, true):
     return written
 
 
+def process(run, band_pass=None, snr_db=None, seed=0):
+    """The signals [T, E] as exported: band-passed, then with seeded white noise at snr_db."""
+    x = np.array(run["phi"], dtype=float)
+    steps = []
+    if band_pass:
+        from scipy.signal import butter, sosfiltfilt
+        fs = 1e3 / run["interval"]
+        low, high = band_pass
+        high = min(high, 0.45 * fs)
+        sos = butter(4, [low, high], btype="bandpass", fs=fs, output="sos")
+        x = sosfiltfilt(sos, x, axis=0)
+        steps.append(f"band-pass {low:g}-{high:g} Hz (4th-order Butterworth, zero phase)")
+    if snr_db is not None:
+        rng = np.random.default_rng(seed)
+        power = np.mean((x - x.mean(axis=0)) ** 2, axis=0)
+        x = x + rng.standard_normal(x.shape) * np.sqrt(power / 10 ** (snr_db / 10))
+        steps.append(f"white Gaussian noise at {snr_db:g} dB SNR per channel (seed {seed})")
+    return x, "; ".join(steps) or "none (raw)"
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("directory", help="a run's output directory (emg.h5, summary.json, motor_units.h5)")
@@ -282,11 +310,16 @@ def main(argv=None):
                         help="MUAP window around each firing [ms]")
     parser.add_argument("--grid", type=int, default=0, help="grid to export (default the first)")
     parser.add_argument("--no-plots", action="store_true", help="only muaps.h5 and the exports")
+    parser.add_argument("--band-pass", nargs=2, type=float, metavar=("LOW", "HIGH"),
+                        help="band-pass the exports [Hz] (raw kept in emg.h5)")
+    parser.add_argument("--snr", type=float, help="add white noise of this SNR [dB] to the exports")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the noise")
     args = parser.parse_args(argv)
     run = load_run(args.directory, args.grid)
     templates, used, isolated, offsets, true = muap_templates(run, *args.window)
     write_muaps(args.directory, run, templates, used, isolated, offsets, true)
-    export(args.directory, run)
+    processed, processing = process(run, args.band_pass, args.snr, args.seed)
+    export(args.directory, dict(run, phi=processed, processing=processing))
     plots = [] if args.no_plots else plot_muaps(args.directory, run, templates, used, isolated, offsets, true)
     print(f"muaps.h5: {int(np.count_nonzero(used))} of {len(used)} units with templates "
           f"({'true mean MUAPs from the per-unit signals beside the' if true is not None else 'the'} "

@@ -9,7 +9,7 @@ As a module (for scripts/plot_emg.py, which puts the raster under its EMG traces
 
 From the command line:
 
-    scripts/plot_raster.py output/demo [-o raster.png] [--from 0] [--to 500]
+    scripts/plot_raster.py output/demo [-o PNG] [--from 0] [--to 500]   (default output/demo/raster.png)
 
 Times are in ms (the internal unit); MU indices are 0-based, as in the files.
 """
@@ -76,7 +76,8 @@ def plot_raster(ax, firings, t_range=None, color="k", linewidth=0.8, label_every
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("path", help="output directory, motor_units.h5 or firings.csv")
-    parser.add_argument("-o", "--output", default="raster.png", help="image file to write")
+    parser.add_argument("-o", "--output", default=None,
+                        help="image file to write (default: raster.png in the run's folder)")
     parser.add_argument("--from", dest="t0", type=float, default=None, help="start time [ms]")
     parser.add_argument("--to", dest="t1", type=float, default=None, help="end time [ms]")
     args = parser.parse_args(argv)
@@ -84,6 +85,9 @@ def main(argv=None):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     firings = load_firings(args.path)
+    if args.output is None:
+        folder = args.path if os.path.isdir(args.path) else os.path.dirname(os.path.abspath(args.path))
+        args.output = os.path.join(folder, "raster.png")
     t_range = None
     if args.t0 is not None or args.t1 is not None:
         last = max((t[-1] for t in firings if len(t)), default=1.0)

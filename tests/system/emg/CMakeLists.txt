@@ -24,3 +24,10 @@ add_test(NAME system:per_unit_signals
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_per_unit.sh $<TARGET_FILE:muscle-emg> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work_per_unit)
 set_tests_properties(system:per_unit_signals PROPERTIES PROCESSORS 2)
+
+# The conduction velocity from the grid's channels along the fibers (plot_emg.py) within 5 % of the
+# fibers' own (two probes): one unit firing once on an 8 cm muscle.
+add_test(NAME system:emg_conduction_velocity
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cv.sh $<TARGET_FILE:muscle-emg> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work_cv)
+set_tests_properties(system:emg_conduction_velocity PROPERTIES PROCESSORS 2)
