@@ -1,7 +1,11 @@
 #!/usr/bin/python3
 """Draws a muscle-emg run with ParaView, headless: the fibers coloured by Vm over the
 semi-transparent volume coloured by phi_e, seen from the side, at a time with action potentials
-travelling (or --time), colour ranges over the whole run; saves PNGs and a ParaView state.
+travelling (or --time), colour ranges over the whole run; saves PNGs and a ParaView state. The
+time shown is one at which both fields were written (--time snaps to the nearest such), and the
+label says which time each field is of (Vm at t, phi_e of the last 3D solve at or before t while
+animating); the electrodes of emg.h5 are black dots and a ruler gives the scale. Works on mesh-file
+runs (summary.json's `fibers` holds the file's fiber counts).
 
   scripts/view.py RUN_DIR [--time MS] [--output PNG] [--animate [FRAMES_DIR] [--every N]] [--size W H]
 
@@ -47,8 +51,10 @@ def statistics(run):
     import h5py
     import numpy as np
 
-    summary = json.load(open(os.path.join(run, "summary.json")))["scenario"]
-    nx, ny = summary["fibers"]["count_x"], summary["fibers"]["count_y"]
+    summary = json.load(open(os.path.join(run, "summary.json")))
+    # The fiber grid as run (a mesh file's counts); older summaries only echo the scenario's keys.
+    grid = summary.get("fibers") or summary["scenario"]["fibers"]
+    nx, ny = grid["count_x"], grid["count_y"]
     fibers = series(os.path.join(run, "fibers.xdmf"))
     volume = series(os.path.join(run, "volume.xdmf"))
     files = {}
@@ -63,7 +69,11 @@ def statistics(run):
     vm_range = (min(float(v.min()) for v in vm), max(float(v.max()) for v in vm))
     middle = 0.5 * (vm_range[0] + vm_range[1])
     travelling = [int(np.sum((v.max(axis=0) > middle) & (v.min(axis=0) < middle))) for v in vm]
-    best = int(np.argmax(travelling))
+    # Show a time at which both fields exist: phi_e is solved every volume.dt, the fibers written
+    # every output.interval; elsewhere ParaView would draw the last phi_e before t under t's label.
+    volume_times = np.array([t for t, _ in volume])
+    both = [n for n, (t, _) in enumerate(fibers) if volume_times.size and np.min(np.abs(volume_times - t)) < 1e-9]
+    best = max(both or range(len(fibers)), key=lambda n: travelling[n])
     # phi_e where it is seen: on the volume's outer surface (the nodes of hexahedron faces that
     # belong to one element only), symmetric about 0.
     hexes = read((volume[0][1]["phi_e"][0], "/mesh/topology")) if volume else np.zeros((0, 8), int)
@@ -75,14 +85,21 @@ def statistics(run):
     # The 99th percentile over the run: the few nodes where fibers end at the surface would
     # otherwise wash out the rest.
     phi = max(float(np.percentile(values, 99)) if values.size else 0.0, 1e-6)
-    return {"vm_range": vm_range, "phi_e_range": (-phi, phi), "time": fibers[best][0],
+    electrodes = []
+    if os.path.exists(os.path.join(run, "emg.h5")):
+        with h5py.File(os.path.join(run, "emg.h5"), "r") as f:
+            if "electrodes/position" in f:
+                electrodes = f["electrodes/position"][()].tolist()
+    return {"vm_range": vm_range, "phi_e_range": (-phi, phi), "time": fibers[best][0], "electrodes": electrodes,
             "travelling_fibers": travelling[best], "fibers": nx * ny, "times": [t for t, _ in fibers],
-            "travelling": travelling}
+            "travelling": travelling, "common": both,
+            "volume_dt": float(np.median(np.diff(volume_times))) if volume_times.size > 1 else 0.0}
 
 
 def build(run, stats, size=(1600, 700)):
     """The ParaView pipeline and view for RUN with the ranges of STATS (from statistics()), in
     the active ParaView session (pvbatch, pvpython or the GUI); SIZE None keeps the view's."""
+    import numpy as np
     import paraview.simple as pv
 
     fibers = pv.Xdmf3ReaderT(registrationName="fibers.xdmf", FileName=[os.path.join(run, "fibers.xdmf")])
@@ -122,9 +139,24 @@ def build(run, stats, size=(1600, 700)):
         bar.ScalarBarLength = 0.3
         bar.RangeLabelFormat = "%-#.1f"
 
-    clock = pv.Show(pv.AnnotateTimeFilter(fibers, Format="t = {time:.2f} ms"), view)
+    every = f"solved every {stats['volume_dt']:g} ms" if stats.get("volume_dt") else "one solve"
+    clock = pv.Show(pv.AnnotateTimeFilter(
+        fibers, Format="t = {time:.2f} ms: Vm at t; phi_e of the last 3D solve at or before t (" + every + ")"),
+        view)
     clock.Color = [0, 0, 0]
     clock.WindowLocation = "Upper Left Corner"
+
+    if stats.get("electrodes"):
+        # The electrodes of emg.h5 as black dots (needles inside, grids on the skin): the points
+        # of a poly-line source drawn as points (a plain source, so that view.pvsm reloads it).
+        points = pv.PolyLineSource(registrationName="electrodes",
+                                   Points=[c for x in stats["electrodes"] for c in x])
+        dots = pv.Show(points, view)
+        dots.Representation = "Points"
+        dots.ColorArrayName = ["POINTS", ""]
+        dots.AmbientColor = dots.DiffuseColor = [0, 0, 0]
+        dots.PointSize = 7
+        dots.RenderPointsAsSpheres = 1
 
     pv.Render(view)  # the first render resets the camera: set it after that
     # From the side: across the fibers (z horizontal in the picture), the whole muscle in view.
@@ -136,6 +168,12 @@ def build(run, stats, size=(1600, 700)):
     view.CameraParallelProjection = 0
     view.ResetCamera(False)
     pv.GetActiveCamera().Zoom(1.4)
+    # A scale bar: a ruler of a round length along the fibers under the muscle.
+    length = float(10 ** np.floor(np.log10((z1 - z0 if z1 - z0 > 1e-6 else 1e-6) / 2)))
+    ruler = pv.Ruler(registrationName="scale", Point1=[x0, y0, z0], Point2=[x0, y0, z0 + length])
+    bar = pv.Show(ruler, view)
+    bar.Color = [0, 0, 0]
+    bar.LabelFormat = "%-#.3g cm"
 
     scene = pv.GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
@@ -150,7 +188,9 @@ def render(args):
     run = os.path.abspath(args.run)
     stats = statistics(run)
     if args.time is not None:
-        step = min(range(len(stats["times"])), key=lambda n: abs(stats["times"][n] - args.time))
+        # The nearest time at which both fields were written (all fiber times if phi_e never matches).
+        steps = stats["common"] or range(len(stats["times"]))
+        step = min(steps, key=lambda n: abs(stats["times"][n] - args.time))
         stats["time"], stats["travelling_fibers"] = stats["times"][step], stats["travelling"][step]
     view = build(run, stats, size=args.size)
     output = args.output or os.path.join(run, "view.png")

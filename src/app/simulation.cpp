@@ -736,6 +736,8 @@ void Simulation::write_summary(const std::string& state) {
   summary["decomposition"] = {{"px", mesh_->decomposition().px},
                               {"py", mesh_->decomposition().py},
                               {"pz", mesh_->decomposition().pz}};
+  // The fiber grid as run (a mesh file's counts, not the fibers.* keys the scenario echo holds).
+  summary["fibers"] = {{"count_x", m.fibers_x}, {"count_y", m.fibers_y}, {"nodes", m.fiber_nodes}};
   summary["dofs"] = {{"fiber_nodes", m.fiber_grid_nodes()},
                      {"0D", 4 * m.fiber_grid_nodes()},
                      {"1D", m.fiber_grid_nodes()},
