@@ -65,7 +65,9 @@ int PureNeumannSolver::solve(Vec b, Vec x) {
   MUSCLE_EMG_PETSC(VecAYPX(residual_, -1.0, b));
   MUSCLE_EMG_PETSC(VecNorm(b, NORM_2, &b_norm));
   MUSCLE_EMG_PETSC(VecNorm(residual_, NORM_2, &r_norm));
-  if (r_norm >= b_norm) MUSCLE_EMG_PETSC(VecSet(x, 0.0));
+  // Only where the warm start is far worse (10^3: a right-hand side at rounding gives 10^10 and
+  // more), so that the choice does not flip with the ranks' rounding near |b - A x| ~ |b|.
+  if (r_norm > 1e3 * b_norm) MUSCLE_EMG_PETSC(VecSet(x, 0.0));
   if (b_norm == 0.0) {
     remove_mean(x);
     return 0;

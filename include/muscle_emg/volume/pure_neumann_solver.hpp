@@ -32,9 +32,9 @@ class PureNeumannSolver {
   PureNeumannSolver(PetscMat A, const HexElements& elements, const KrylovParameters& parameters);
 
   /// Collective. Solves A x = b; `x` is the initial guess on entry and the zero-mean solution
-  /// on return (a zero guess when that is closer: |b| <= |b - A x|). Throws CollectiveError when the solver
-  /// diverges (every rank gets the same converged reason, so all throw together). Returns the iteration
-  /// count.
+  /// on return (a zero guess when the warm start is far worse: |b - A x| > 10^3 |b|). Throws CollectiveError
+  /// when the solver diverges (every rank gets the same converged reason, so all throw together). Returns the
+  /// iteration count.
   int solve(Vec b, Vec x);
   /// The same at relative tolerance `rtol` for this solve only (the lead fields' solves).
   int solve(Vec b, Vec x, double rtol);
