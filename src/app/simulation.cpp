@@ -731,6 +731,18 @@ void Simulation::build_emg() {
   emg_ =
       std::make_unique<EmgPhase>(*mesh_, volume_parameters_, electrode_parameters_, run_parameters_.directory,
                                  fiber_parameters_.splitting.dt_splitting, emg_samples);
+  if (electrode_parameters_.per_unit && motor_units_) {
+    // Each local fiber column's bucket: its motor unit, or one past the last for none.
+    const MotorUnitPool& pool = motor_units_->pool();
+    const GridBox& b = mesh_->fiber_box();
+    std::vector<int> bucket;
+    for (PetscInt j = b.ys; j < b.ys + b.ny; ++j)
+      for (PetscInt i = b.xs; i < b.xs + b.nx; ++i) {
+        const int mu = pool.motor_unit_of(i, j);
+        bucket.push_back(mu >= 0 ? mu : pool.count());
+      }
+    emg_->enable_per_unit(std::move(bucket), pool.count(), fiber_parameters_.cell.resting_potential);
+  }
   log_->info(emg_->describe());
 }
 
@@ -1015,6 +1027,8 @@ void Simulation::write_summary(const std::string& state) {
   summary["decomposition"] = {{"px", mesh_->decomposition().px},
                               {"py", mesh_->decomposition().py},
                               {"pz", mesh_->decomposition().pz}};
+  // The fiber grid as run (a mesh file's counts, not the fibers.* keys the scenario echo holds).
+  summary["fibers"] = {{"count_x", m.fibers_x}, {"count_y", m.fibers_y}, {"nodes", m.fiber_nodes}};
   summary["dofs"] = {{"fiber_nodes", m.fiber_grid_nodes()},
                      {"0D", fiber_parameters_.cell.state_count() * m.fiber_grid_nodes()},
                      {"1D", m.fiber_grid_nodes()},
