@@ -741,7 +741,7 @@ void Simulation::build_emg() {
         const int mu = pool.motor_unit_of(i, j);
         bucket.push_back(mu >= 0 ? mu : pool.count());
       }
-    emg_->enable_per_unit(std::move(bucket), pool.count(), fiber_parameters_.cell.resting_potential);
+    emg_->enable_per_unit(std::move(bucket), pool.count(), fiber_parameters_.cell.rest_vm());
   }
   log_->info(emg_->describe());
 }
@@ -750,8 +750,7 @@ void Simulation::build_emg() {
 // razumova/stress): sampled with the electrodes, or at the output steps when there are none.
 void Simulation::build_force() {
   if (ForcePhase::stress_output(fiber_parameters_.cell) < 0) return;
-  const long samples =
-      restart_dir_.empty() ? -1 : checkpoint_.at("outputs").value("force", 0L);
+  const long samples = restart_dir_.empty() ? -1 : checkpoint_.at("outputs").value("force", 0L);
   force_ = std::make_unique<ForcePhase>(*mesh_, motor_units_ ? &motor_units_->pool() : nullptr,
                                         fibers_->cell(), run_parameters_.directory, comm_, samples);
   log_->info("force.h5: " + force_->source() + " of every fiber node, per motor unit and over the muscle, " +

@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <mpi.h>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <mpi.h>
 #include <optional>
 
 #include "muscle_emg/cell/cell_kernel_plugin.hpp"
@@ -85,7 +85,8 @@ void declare_cell_keys(ParameterRegistry& r) {
   r.string("cell.model", std::string(hodgkin_huxley),
            "The cell model at every fiber node: the name of a built-in model (" +
                joined(shipped_cell_kernel_names()) +
-               "; docs/cell.md), or a CellML file FILE.cellml, generated and compiled into a cached plugin at start-up (docs/cell_plugin.md).");
+               "; docs/cell.md), or a CellML file FILE.cellml, generated and compiled into a cached plugin "
+               "at start-up (docs/cell_plugin.md).");
   r.quantity_map("cell.parameters",
                  "The model's parameters by their CellML names, {component/variable: value}, e.g. "
                  "{sodium_channel/g_Na: 100 mS/cm^2}; a value's unit must fit the model's (a bare number is "
@@ -245,7 +246,8 @@ CellModel make_cell_model(const ScenarioView& s, const CellKernelTable& kernel) 
       s.fail("cell.stimulus_current",
              "'" + name + "': the compiled kernel of " + std::string(kernel.name) +
                  " takes the stimulus in " + own +
-                 " (another variable needs the model generated again: give its CellML file, e.g. inputs/models/..., as cell.model)",
+                 " (another variable needs the model generated again: give its CellML file, e.g. "
+                 "inputs/models/..., as cell.model)",
              own + ", or empty");
   }
   return CellModel(kernel, std::move(parameters), vm);

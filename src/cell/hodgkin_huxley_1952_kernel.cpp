@@ -1,12 +1,11 @@
 // The hand-written Hodgkin-Huxley 1952 kernel (hodgkin_huxley_1952.cpp) behind the cell-kernel
 // ABI (cell_kernel_abi.h), kept as the tests' independent reference of the generated kernel that
-// the runs use (it is not registered among the shipped models: shipped_cell_kernels.cpp), so that the fiber solver, the checkpoint and the outputs see it as they
-// will see a model generated from CellML: states and parameters by their CellML names
-// (hodgkin_huxley_1952.cellml), Vm and Cm by role. The temperature factor is this project's
-// extension (the CellML file has none): its three constants are parameters of this kernel, so the
-// heat-block check applies to it. The parameter array maps one to one onto
-// HodgkinHuxleyParameters, and heun_step() runs the same vectorized kernel on it: the results
-// are those of HodgkinHuxley1952 bit for bit.
+// the runs use (it is not registered among the shipped models: shipped_cell_kernels.cpp), so that the fiber
+// solver, the checkpoint and the outputs see it as they will see a model generated from CellML: states and
+// parameters by their CellML names (hodgkin_huxley_1952.cellml), Vm and Cm by role. The temperature factor is
+// this project's extension (the CellML file has none): its three constants are parameters of this kernel, so
+// the heat-block check applies to it. The parameter array maps one to one onto HodgkinHuxleyParameters, and
+// heun_step() runs the same vectorized kernel on it: the results are those of HodgkinHuxley1952 bit for bit.
 #include <algorithm>
 #include <array>
 #include <vector>
@@ -159,7 +158,8 @@ CellModel hodgkin_huxley_cell_model(const HodgkinHuxleyParameters& p) {
   const std::vector<double> mine = hodgkin_huxley_parameter_array(p);
   for (int i = 0; i < parameter_count; ++i) {
     const auto at = model.find_parameter(parameter_names[i]);
-    MUSCLE_EMG_VERIFY(at.has_value(), std::string("hodgkin_huxley_1952 has no parameter ") + parameter_names[i]);
+    MUSCLE_EMG_VERIFY(at.has_value(),
+                      std::string("hodgkin_huxley_1952 has no parameter ") + parameter_names[i]);
     values[static_cast<std::size_t>(*at)] = mine[static_cast<std::size_t>(i)];
   }
   return CellModel(*shipped, std::move(values));

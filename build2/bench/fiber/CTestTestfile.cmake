@@ -1,6 +1,0 @@
-# CMake generated Testfile for 
-# Source directory: /work/wt/integ/bench/fiber
-# Build directory: /work/wt/integ/build2/bench/fiber
-# 
-# This file includes the relevant testing commands required for 
-# testing this directory and lists subdirectories to be tested as well.

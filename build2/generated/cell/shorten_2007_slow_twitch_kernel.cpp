@@ -1,2 +1,0 @@
-#define MUSCLE_EMG_CELL_PART_KERNEL
-#include "shorten_2007_slow_twitch.inc"

@@ -1,5 +1,0 @@
-if(EXISTS "/work/wt/integ/build2/tests/unit/fiber/test_operator_splitting_tests-b12d07c.cmake")
-  include("/work/wt/integ/build2/tests/unit/fiber/test_operator_splitting_tests-b12d07c.cmake")
-else()
-  add_test(test_operator_splitting_NOT_BUILT-b12d07c test_operator_splitting_NOT_BUILT-b12d07c)
-endif()

@@ -1,5 +1,0 @@
-if(EXISTS "/work/wt/integ/build2/tests/unit/fiber/test_partition_reduced_system_tests-b12d07c.cmake")
-  include("/work/wt/integ/build2/tests/unit/fiber/test_partition_reduced_system_tests-b12d07c.cmake")
-else()
-  add_test(test_partition_reduced_system_NOT_BUILT-b12d07c test_partition_reduced_system_NOT_BUILT-b12d07c)
-endif()

@@ -1,5 +1,0 @@
-if(EXISTS "/work/wt/integ/build2/tests/unit/motor/test_motor_units_tests-b12d07c.cmake")
-  include("/work/wt/integ/build2/tests/unit/motor/test_motor_units_tests-b12d07c.cmake")
-else()
-  add_test(test_motor_units_NOT_BUILT-b12d07c test_motor_units_NOT_BUILT-b12d07c)
-endif()

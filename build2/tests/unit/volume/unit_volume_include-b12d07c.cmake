@@ -1,5 +1,0 @@
-if(EXISTS "/work/wt/integ/build2/tests/unit/volume/unit_volume_tests-b12d07c.cmake")
-  include("/work/wt/integ/build2/tests/unit/volume/unit_volume_tests-b12d07c.cmake")
-else()
-  add_test(unit_volume_NOT_BUILT-b12d07c unit_volume_NOT_BUILT-b12d07c)
-endif()
