@@ -30,11 +30,32 @@ std::string source_of(const CellModel& cell) {
 }
 }  // namespace
 
-ForcePhase::ForcePhase(const MuscleMesh& mesh, const MotorUnitPool* pool, const CellModel& cell,
+ForcePhase::ForcePhase(const MuscleMesh& mesh, const MotorUnitPool* pool, const OperatorSplitting& fibers,
                        const std::string& directory, MPI_Comm comm, long resume_samples)
-    : output_(stress_output(cell)),
-      source_(source_of(cell)),
+    : output_(stress_output(fibers.cell())),
+      source_(source_of(fibers.cell())),
+      hint_(". Hint: the cell states are not finite; reduce fiber.dt_0d (Heun is explicit)" +
+            fibers.stable_step_hint()),
       file_(directory + "/force.h5", force_nodes(mesh, pool), source_, comm, resume_samples) {}
+
+// The stress is a function of the states: a non-finite one means they blew up, seen here before
+// the fibers' own check (which looks at every state only every fiber.blowup_check_steps).
+template <typename Write>
+void ForcePhase::guarded(Write write) {
+  try {
+    write();
+  } catch (const CollectiveError& e) {
+    throw CollectiveError(std::string(e.what()) + hint_);
+  }
+}
+
+void ForcePhase::flush() {
+  guarded([&] { file_.flush(); });
+}
+
+void ForcePhase::close() {
+  guarded([&] { file_.close(); });
+}
 
 void ForcePhase::sample(const OperatorSplitting& fibers) {
   const CellModel& cell = fibers.cell();
@@ -54,7 +75,7 @@ void ForcePhase::sample(const OperatorSplitting& fibers) {
   k.outputs(cell.parameters().data(), fibers.time(), count, states.data(), out.data());
   for (int s = 0; s < fibers.state_count(); ++s)
     MUSCLE_EMG_PETSC(VecRestoreArrayRead(fibers.state(s), &states[static_cast<std::size_t>(s)]));
-  file_.record(fibers.time(), buffers_[static_cast<std::size_t>(output_)].data());
+  guarded([&] { file_.record(fibers.time(), buffers_[static_cast<std::size_t>(output_)].data()); });
 }
 
 }  // namespace muscle_emg

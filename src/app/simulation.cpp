@@ -751,8 +751,8 @@ void Simulation::build_emg() {
 void Simulation::build_force() {
   if (ForcePhase::stress_output(fiber_parameters_.cell) < 0) return;
   const long samples = restart_dir_.empty() ? -1 : checkpoint_.at("outputs").value("force", 0L);
-  force_ = std::make_unique<ForcePhase>(*mesh_, motor_units_ ? &motor_units_->pool() : nullptr,
-                                        fibers_->cell(), run_parameters_.directory, comm_, samples);
+  force_ = std::make_unique<ForcePhase>(*mesh_, motor_units_ ? &motor_units_->pool() : nullptr, *fibers_,
+                                        run_parameters_.directory, comm_, samples);
   log_->info("force.h5: " + force_->source() + " of every fiber node, per motor unit and over the muscle, " +
              (emg_ && emg_->has_electrodes() ? "at every electrode sample" : "at every output step"));
 }

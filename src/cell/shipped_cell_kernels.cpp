@@ -34,4 +34,15 @@ std::vector<std::string> shipped_cell_kernel_names() {
   return names;
 }
 
+double documented_heun_step(const std::string& name) {
+  // docs/cell.md, "The shipped models and their Heun steps" (found by the tests' [explore] case).
+  static const std::pair<const char*, double> steps[] = {{"hodgkin_huxley_1952", 0.01},
+                                                         {"hodgkin_huxley_1952_pmr", 0.01},
+                                                         {"shorten_2007", 0.00025},
+                                                         {"shorten_2007_slow_twitch", 0.0005}};
+  for (const auto& [n, step] : steps)
+    if (name == n) return step;
+  return 0.0;
+}
+
 }  // namespace muscle_emg

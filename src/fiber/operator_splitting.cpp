@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "muscle_emg/cell/shipped_cell_kernels.hpp"
 #include "muscle_emg/scenario/scenario.hpp"
 #include "muscle_emg/util/error.hpp"
 
@@ -204,14 +205,35 @@ void OperatorSplitting::detect_blowup_locally(bool note_firing) {
     if (owns_last_slice_) note(nodes_ / fibers - 1, static_cast<std::size_t>(fibers));
     if (any && !std::isfinite(first_firing_)) first_firing_ = time();
   }
-  if (!bad) return;
-  for (PetscInt k = 0; k < nodes_; ++k)
-    if (!(std::abs(v[k]) <= blowup_limit)) {
-      blowup_node_ = k;
-      blowup_value_ = v[k];
-      blowup_time_ = time();
-      return;
-    }
+  if (bad) {
+    for (PetscInt k = 0; k < nodes_; ++k)
+      if (!(std::abs(v[k]) <= blowup_limit)) {
+        blowup_node_ = k;
+        blowup_value_ = v[k];
+        blowup_time_ = time();
+        blowup_state_ = cell_.vm_state();
+        return;
+      }
+  }
+  // The other states, at the collective checks only (a model's calcium may turn NaN while Vm
+  // stays finite for a while: Shorten's SR calcium at too large a Heun step).
+  if (!note_firing) return;
+  for (int s = 0; s < state_count(); ++s) {
+    if (s == cell_.vm_state()) continue;
+    VecReadView x(states_[static_cast<std::size_t>(s)]);
+    const double* y = x.data();
+    bool finite = true;
+    for (PetscInt k = 0; k < nodes_; ++k) finite &= std::isfinite(y[k]);
+    if (finite) continue;
+    for (PetscInt k = 0; k < nodes_; ++k)
+      if (!std::isfinite(y[k])) {
+        blowup_node_ = k;
+        blowup_value_ = y[k];
+        blowup_time_ = time();
+        blowup_state_ = s;
+        return;
+      }
+  }
 }
 
 FiringSummary OperatorSplitting::firing() const {
@@ -303,8 +325,8 @@ void OperatorSplitting::throw_blowup(int owner) {
   MUSCLE_EMG_PETSC(PetscObjectGetComm(reinterpret_cast<PetscObject>(dm_), &comm));
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  // {time, value, i, j, k, x, y, z} from the rank that saw it first.
-  std::array<double, 8> where{};
+  // {time, value, i, j, k, x, y, z, state} from the rank that saw it first.
+  std::array<double, 9> where{};
   if (rank == owner) {
     PetscInt xs, ys, zs, nx, ny, nz;
     MUSCLE_EMG_PETSC(DMDAGetCorners(dm_, &xs, &ys, &zs, &nx, &ny, &nz));
@@ -319,22 +341,39 @@ void OperatorSplitting::throw_blowup(int owner) {
              static_cast<double>(zs + n / (nx * ny)),
              c[3 * n],
              c[3 * n + 1],
-             c[3 * n + 2]};
+             c[3 * n + 2],
+             static_cast<double>(blowup_state_)};
   }
-  MPI_Bcast(where.data(), 8, MPI_DOUBLE, owner, comm);
+  MPI_Bcast(where.data(), 9, MPI_DOUBLE, owner, comm);
+  const int state = static_cast<int>(where[8]);
+  const std::string what =
+      state == cell_.vm_state()
+          ? fmt::format("Vm = {:g} mV (NaN or |Vm| > {:g} mV)", where[1], blowup_limit)
+          : fmt::format("{} = {:g} (not finite; Vm still finite)", cell_.state_name(state), where[1]);
   PetscInt nodes_along = 0;
   MUSCLE_EMG_PETSC(DMDAGetInfo(dm_, nullptr, nullptr, nullptr, &nodes_along, nullptr, nullptr, nullptr,
                                nullptr, nullptr, nullptr, nullptr, nullptr, nullptr));
-  throw CollectiveError(fmt::format(
-      "fiber blow-up at t = {:.6g} ms: Vm = {:g} mV (NaN or |Vm| > {:g} mV) at fiber (i, j) = ({:.0f}, "
-      "{:.0f}), "
-      "node k = {:.0f} of 0..{} (x, y, z = {:.4g}, {:.4g}, {:.4g} cm). Hint: the time steps are too large "
-      "for "
-      "this stimulus and mesh; reduce fiber.dt_0d (Heun is explicit) and fiber.dt_splitting, or use "
-      "fiber.theta: 1 "
-      "(currently dt_0d {}, dt_1d {}, dt_splitting {})",
-      where[0], where[1], blowup_limit, where[2], where[3], where[4], nodes_along - 1, where[5], where[6],
-      where[7], micro(splitting_.dt_0d), micro(splitting_.dt_1d), micro(splitting_.dt_splitting)));
+  throw CollectiveError(
+      fmt::format(
+          "fiber blow-up at t = {:.6g} ms: {} at fiber (i, j) = ({:.0f}, "
+          "{:.0f}), "
+          "node k = {:.0f} of 0..{} (x, y, z = {:.4g}, {:.4g}, {:.4g} cm). Hint: the time steps are too "
+          "large "
+          "for "
+          "this stimulus and mesh; reduce fiber.dt_0d (Heun is explicit) and fiber.dt_splitting, or use "
+          "fiber.theta: 1 "
+          "(currently dt_0d {}, dt_1d {}, dt_splitting {})",
+          where[0], what, where[2], where[3], where[4], nodes_along - 1, where[5], where[6], where[7],
+          micro(splitting_.dt_0d), micro(splitting_.dt_1d), micro(splitting_.dt_splitting)) +
+      stable_step_hint());
+}
+
+std::string OperatorSplitting::stable_step_hint() const {
+  const double step = documented_heun_step(cell_.name());
+  if (step <= 0) return "";
+  return fmt::format("; the cell model {} is stable and accurate at fiber.dt_0d <= {} (docs/cell.md){}",
+                     cell_.name(), micro(step),
+                     splitting_.dt_0d > step * (1 + 1e-9) ? ", this run's is larger" : "");
 }
 
 }  // namespace muscle_emg

@@ -29,19 +29,22 @@ class ForcePhase {
   static int stress_output(const CellModel& cell);
 
   /// Creates DIR/force.h5 (or continues it from `resume_samples` samples, a checkpoint's).
-  ForcePhase(const MuscleMesh& mesh, const MotorUnitPool* pool, const CellModel& cell,
+  ForcePhase(const MuscleMesh& mesh, const MotorUnitPool* pool, const OperatorSplitting& fibers,
              const std::string& directory, MPI_Comm comm, long resume_samples = -1);
 
   /// Records the stress of every local fiber node at the fibers' time.
   void sample(const OperatorSplitting& fibers);
   long written_samples() const { return file_.written_samples(); }
-  void flush() { file_.flush(); }
-  void close() { file_.close(); }
+  void flush();
+  void close();
   std::string source() const { return source_; }
 
  private:
+  template <typename Write>
+  void guarded(Write write);  // a non-finite stress: the message gets the blow-up hint
   int output_ = -1;
   std::string source_;
+  std::string hint_;
   ForceFile file_;
   std::vector<std::vector<double>> buffers_;  // one per kernel output, a value per local node
 };

@@ -130,6 +130,9 @@ class OperatorSplitting {
   const CellModel& cell() const { return cell_; }
   const Monodomain1D& diffusion() const { return diffusion_; }
   const SplittingParameters& parameters() const { return splitting_; }
+  /// "; the cell model M is stable and accurate at fiber.dt_0d <= S (docs/cell.md)[, this run's is
+  /// larger]" for a shipped model with a documented Heun step, else "": for blow-up messages.
+  std::string stable_step_hint() const;
   /// Bytes this rank keeps per fiber node for states and the 1D solver.
   double bytes_per_node() const;
 
@@ -155,6 +158,7 @@ class OperatorSplitting {
   double blowup_time_ = std::numeric_limits<double>::infinity();
   PetscInt blowup_node_ = -1;
   double blowup_value_ = 0.0;
+  int blowup_state_ = 0;  // the state that blew up (Vm, or another that turned NaN)
   // Firing record: per local fiber column at k = 0 (first half) and k = Nz - 1 (second half),
   // and the first time noted on this rank.
   double firing_threshold_ = 0.0;

@@ -7,7 +7,8 @@
 # - 1 and 2 ranks agree: force.h5 to 1e-12 of its peak (no solver between them), emg.h5 to 1e-6
 #   of each channel's peak (the lead-field solves' tolerance);
 # - a run stopped at a checkpoint and restarted equals the uninterrupted run bit for bit
-#   (fibers.h5's last step, force.h5, emg.h5).
+#   (fibers.h5's last step, force.h5, emg.h5);
+# - at the paper's unstable 1.5 us the run stops, naming the non-finite state and the model's step.
 set -uo pipefail
 bin=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
@@ -30,6 +31,18 @@ grep -q "no fiber fired" np1.log && fail "np1: no fiber fired"
 grep -q "force.h5" np1.log && ok "np1 wrote force.h5" || fail "np1: no force.h5 in the closing line"
 run part 1 --set simulation.end_time=5.3ms
 run part 1 --set simulation.end_time=8ms --restart part
+# The paper's 1.49 us (here 1.5 us) is unstable for this model: its SR calcium turns NaN while Vm
+# is still finite; the run stops with the time (and the place and state, when the fibers' check
+# sees it before force.h5's does) and the model's documented step.
+mpirun -n 1 "$bin" "$src/inputs/shorten_motor_units.yaml" "${small[@]}" --set simulation.end_time=0.5ms \
+  --set fiber.dt_0d=1.5us --output unstable > unstable.log 2>&1
+status=$?
+if [ $status -eq 1 ] && grep -Eq "fiber blow-up at t = .*\(not finite; Vm still finite\)|force.h5: the activation is not finite at t = .*the cell states are not finite" unstable.log &&
+  grep -q "shorten_2007_slow_twitch is stable and accurate at fiber.dt_0d <= 0.5 us" unstable.log; then
+  ok "a too large Heun step stops the run, naming the state and the model's step"
+else
+  fail "unstable step: exit $status: $(grep -m1 error unstable.log)"
+fi
 $py - np1 np2 part <<'PY' || fail "check"
 import sys
 import h5py
