@@ -26,6 +26,7 @@ import sys
 
 import h5py
 import numpy as np
+from firing_trains import background_firings, write_firing_csvs
 
 U, UNITS = 5, 6  # the largest of 6 units (the size principle: about 19 of the 49 fibers)
 T0, PERIOD, N = 1.008, 30.0, 3  # [ms] on the 48 us sample grid: firings at samples 21 + 625 k
@@ -35,16 +36,9 @@ END_ALONE, END_MIXED = T0 + WINDOW[1] + 0.1, T0 + (N - 1) * PERIOD + WINDOW[1] +
 
 def write_firings(work):
     rng = np.random.default_rng(11)
-    others = []
-    for mu in range(UNITS - 1):
-        t = rng.uniform(0.0, 6.0)
-        while t < END_MIXED:
-            others.append((mu, t))
-            t += rng.uniform(5.0, 9.0)
+    others = background_firings(rng, UNITS - 1, END_MIXED, 6.0, (5.0, 9.0))
     own = [(U, T0 + k * PERIOD) for k in range(N)]
-    for name, rows in (("alone", own[:1]), ("mixed", own + others), ("others", others)):
-        with open(os.path.join(work, f"{name}.csv"), "w") as f:
-            f.write("mu,time\n" + "".join(f"{mu},{t:.6f}\n" for mu, t in sorted(rows, key=lambda r: r[1])))
+    write_firing_csvs(work, (("alone", own[:1]), ("mixed", own + others), ("others", others)))
     print(f"{END_ALONE:.3f}ms {END_MIXED:.3f}ms")
 
 

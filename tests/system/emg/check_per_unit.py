@@ -23,6 +23,7 @@ import sys
 
 import h5py
 import numpy as np
+from firing_trains import background_firings, write_firing_csvs
 
 U, UNITS = 5, 6
 T0, PERIOD, N = 1.008, 6.0, 3
@@ -31,16 +32,9 @@ END = T0 + (N - 1) * PERIOD + 8.0
 
 def write_firings(work):
     rng = np.random.default_rng(5)
-    others = []
-    for mu in range(UNITS - 1):
-        t = rng.uniform(0.0, 4.0)
-        while t < END:
-            others.append((mu, t))
-            t += rng.uniform(4.0, 7.0)
+    others = background_firings(rng, UNITS - 1, END, 4.0, (4.0, 7.0))
     own = [(U, T0 + k * PERIOD) for k in range(N)]
-    for name, rows in (("alone", own), ("mixed", own + others)):
-        with open(os.path.join(work, f"{name}.csv"), "w") as f:
-            f.write("mu,time\n" + "".join(f"{mu},{t:.6f}\n" for mu, t in sorted(rows, key=lambda r: r[1])))
+    write_firing_csvs(work, (("alone", own), ("mixed", own + others)))
     print(f"{END:.3f}ms")
 
 
